@@ -1,0 +1,32 @@
+// `squama check PROJECT...`: validate project files and print a summary.
+#include <cstdio>
+
+#include "app/commands.h"
+#include "engine/io/data_dir.h"
+#include "engine/io/project_reader.h"
+#include "engine/report/project_summary.h"
+
+namespace squama::app {
+
+void add_check_command(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> projects;
+    std::string scales_dir;
+    bool quiet = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("check", "Validate project files and print a summary");
+  cmd->add_option("project", opt->projects, "Project TOML file(s)")->required();
+  cmd->add_option("--scales", opt->scales_dir, "Scale library directory (default: shipped scales/)");
+  cmd->add_flag("-q,--quiet", opt->quiet, "Only report errors");
+  cmd->callback([opt] {
+    ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
+    for (const auto& file : opt->projects) {
+      Project p = read_project(file, scales);
+      if (!opt->quiet) std::printf("%s\n", project_summary(p, scales).c_str());
+      std::printf("ok: %s\n", file.c_str());
+    }
+  });
+}
+
+}  // namespace squama::app

@@ -1,0 +1,13 @@
+// Subcommands of the `squama` executable. Each registers itself on the CLI
+// and runs through a callback; errors propagate as exceptions to main(),
+// which maps UserError to exit code 2 and anything else to 1.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace squama::app {
+
+void add_check_command(CLI::App& app);
+void add_scales_command(CLI::App& app);
+
+}  // namespace squama::app

@@ -1,0 +1,37 @@
+// squama: computational design of terrestrial robots with anisotropic friction.
+#include <cstdio>
+#include <exception>
+
+#include "app/commands.h"
+#include "engine/util/check.h"
+#include "engine/util/user_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "squama - design robots that move with anisotropic friction (simulate, co-optimize, "
+      "fabricate)"};
+  app.set_version_flag("--version", std::string("squama ") + SQUAMA_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  squama::app::add_check_command(app);
+  squama::app::add_scales_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const squama::UserError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,326 @@
+#include "engine/io/project_reader.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <set>
+
+#include "engine/io/did_you_mean.h"
+#include "engine/io/toml_table.h"
+#include "engine/model/topology.h"
+#include "engine/util/angles.h"
+#include "engine/util/user_error.h"
+
+namespace squama {
+
+namespace {
+
+Vec2 read_vec2(TomlTable& t, const std::string& key, Vec2 fallback) {
+  if (!t.has(key)) {
+    t.allow(key);
+    return fallback;
+  }
+  std::vector<double> v = t.numbers_fixed(key, 2);
+  return {v[0], v[1]};
+}
+
+std::vector<std::string> link_names(const Project& p) {
+  std::vector<std::string> names;
+  for (const auto& l : p.links) names.push_back(l.name);
+  return names;
+}
+
+int find_link(TomlTable& t, const std::string& key, const Project& p) {
+  std::string name = t.string(key);
+  int i = p.link_index(name);
+  if (i < 0)
+    t.fail(key, fmt::format("no link named '{}'{}; links: {}", name, did_you_mean(name, link_names(p)),
+                            quoted_list(link_names(p))));
+  return i;
+}
+
+void read_header(TomlTable& root, Project& p) {
+  if (auto h = root.subtable("project")) {
+    p.name = h->string_or("name", "");
+    p.description = h->string_or("description", "");
+    h->finish();
+  }
+}
+
+void read_links(TomlTable& root, Project& p, const ScaleLibrary& scales) {
+  std::vector<TomlTable> links = root.table_array("link");
+  if (links.empty())
+    throw_user_error(p.source_file, 0, "link", "a project needs at least one [[link]] table");
+  std::set<std::string> seen;
+  for (TomlTable& t : links) {
+    Link l;
+    l.line = t.line();
+    l.name = t.string("name");
+    if (l.name.empty()) t.fail("name", "must not be empty");
+    if (!seen.insert(l.name).second)
+      t.fail("name", fmt::format("duplicate link name '{}'", l.name));
+    l.length = t.positive("length");
+    l.width = t.positive("width");
+    l.height = t.positive_or("height", l.width);
+    l.mass = t.positive("mass");
+    l.scale = t.string("scale");
+    if (!scales.find(l.scale))
+      t.fail("scale", fmt::format("unknown scale type '{}'{}; the library ({}) has: {}", l.scale,
+                                  did_you_mean(l.scale, scales.ids()), scales.dir().string(),
+                                  quoted_list(scales.ids())));
+    l.standalone = t.boolean_or("standalone", false);
+    t.finish();
+    p.links.push_back(l);
+  }
+}
+
+void read_joints(TomlTable& root, Project& p) {
+  std::set<std::string> seen;
+  std::set<long long> servo_ids;
+  for (TomlTable& t : root.table_array("joint")) {
+    Joint j;
+    j.line = t.line();
+    j.name = t.string_or("name", fmt::format("joint{}", p.joints.size() + 1));
+    if (!seen.insert(j.name).second) t.fail("name", fmt::format("duplicate joint name '{}'", j.name));
+    j.parent = find_link(t, "parent", p);
+    j.child = find_link(t, "child", p);
+    const Link& pl = p.links[j.parent];
+    const Link& cl = p.links[j.child];
+    j.parent_anchor = read_vec2(t, "parent_anchor", {-0.5 * pl.length, 0.0});
+    j.child_anchor = read_vec2(t, "child_anchor", {0.5 * cl.length, 0.0});
+    auto check_anchor = [&](const char* key, Vec2 a, const Link& l) {
+      if (std::abs(a.x) > 0.5 * (l.length + l.width) + 1e-12 || std::abs(a.y) > l.width + 1e-12)
+        t.fail(key, fmt::format("anchor [{}, {}] m lies outside link '{}' ({} x {} m, centred "
+                                "at its origin)",
+                                a.x, a.y, l.name, l.length, l.width));
+    };
+    check_anchor("parent_anchor", j.parent_anchor, pl);
+    check_anchor("child_anchor", j.child_anchor, cl);
+    j.rest_angle = deg_to_rad(t.number_or("rest_angle_deg", 0.0));
+    if (t.has("limits_deg")) {
+      std::vector<double> lim = t.numbers_fixed("limits_deg", 2);
+      if (!(lim[0] < lim[1]))
+        t.fail("limits_deg",
+               fmt::format("limits inverted: lower {} must be < upper {}", lim[0], lim[1]));
+      if (lim[0] < -180 || lim[1] > 180)
+        t.fail("limits_deg", fmt::format("limits must lie within [-180, 180] (got [{}, {}])",
+                                         lim[0], lim[1]));
+      j.lower = deg_to_rad(lim[0]);
+      j.upper = deg_to_rad(lim[1]);
+    } else {
+      t.allow("limits_deg");
+    }
+    if (j.rest_angle < j.lower || j.rest_angle > j.upper)
+      t.fail("rest_angle_deg", fmt::format("rest angle {} deg lies outside the limits [{}, {}] deg",
+                                           rad_to_deg(j.rest_angle), rad_to_deg(j.lower),
+                                           rad_to_deg(j.upper)));
+    long long sid = t.integer_or("servo_id", static_cast<long long>(p.joints.size()) + 1);
+    if (sid < 0 || sid > 253) t.fail("servo_id", fmt::format("must be in 0..253 (got {})", sid));
+    if (!servo_ids.insert(sid).second)
+      t.fail("servo_id", fmt::format("servo id {} is used by another joint; bus ids must be unique", sid));
+    j.servo_id = static_cast<int>(sid);
+    j.kp = t.non_negative_or("kp", j.kp);
+    j.ki = t.non_negative_or("ki", j.ki);
+    j.kd = t.non_negative_or("kd", j.kd);
+    j.torque_limit = t.positive_or("torque_limit", j.torque_limit);
+    j.max_speed = deg_to_rad(t.positive_or("max_speed_deg_per_s", rad_to_deg(j.max_speed)));
+    t.finish();
+    p.joints.push_back(j);
+  }
+}
+
+void read_simulation(TomlTable& root, Project& p) {
+  auto t = root.subtable("simulation");
+  if (!t) return;
+  SimulationSettings& s = p.sim;
+  s.mode = t->choice_or("mode", {"planar", "contact"}, "planar") == "planar" ? SimMode::planar
+                                                                            : SimMode::contact;
+  s.time_step = t->positive_or("time_step", s.time_step);
+  if (s.time_step > 0.01) t->fail("time_step", fmt::format("must be <= 0.01 s (got {})", s.time_step));
+  s.control_rate = t->positive_or("control_rate", s.control_rate);
+  double steps = 1.0 / (s.control_rate * s.time_step);
+  if (std::abs(steps - std::round(steps)) > 1e-6 || steps < 1)
+    t->fail("control_rate", fmt::format("the control period 1/{} Hz must be a whole number of "
+                                        "time steps of {} s",
+                                        s.control_rate, s.time_step));
+  s.duration = t->positive_or("duration", s.duration);
+  s.gravity = t->positive_or("gravity", s.gravity);
+  s.friction_eps = t->positive_or("friction_eps", s.friction_eps);
+  s.friction_temperature = t->non_negative_or("friction_temperature", s.friction_temperature);
+  s.max_speed = t->positive_or("max_speed", s.max_speed);
+  t->finish();
+}
+
+BodyInitial read_body_initial(TomlTable& t, const BodyInitial& fallback) {
+  BodyInitial b = fallback;
+  b.line = t.line();
+  b.position = read_vec2(t, "position", fallback.position);
+  b.heading = deg_to_rad(t.number_or("heading_deg", rad_to_deg(fallback.heading)));
+  b.velocity = read_vec2(t, "velocity", fallback.velocity);
+  b.angular_velocity =
+      deg_to_rad(t.number_or("angular_velocity_deg", rad_to_deg(fallback.angular_velocity)));
+  return b;
+}
+
+void read_initial(TomlTable& root, Project& p, const Topology& topo) {
+  auto t = root.subtable("initial");
+  if (!t) return;
+  p.initial.all = read_body_initial(*t, BodyInitial{});
+  std::set<int> bodies_seen;
+  for (TomlTable& b : t->table_array("body")) {
+    int li = find_link(b, "link", p);
+    BodyInitial bi = read_body_initial(b, BodyInitial{});
+    bi.link = p.links[li].name;
+    bi.link_index = li;
+    if (!bodies_seen.insert(topo.body_of_link[li]).second)
+      b.fail("link", fmt::format("the body containing link '{}' already has an initial entry",
+                                 bi.link));
+    b.finish();
+    p.initial.bodies.push_back(bi);
+  }
+  t->finish();
+}
+
+void read_design(TomlTable& root, Project& p) {
+  const size_t n = p.links.size();
+  p.design.orientation.assign(n, 0.0);
+  p.design.frozen.assign(n, false);
+  auto t = root.subtable("design");
+  if (!t) return;
+  p.line_design = t->line();
+  if (auto o = t->numbers_opt("orientation_deg")) {
+    if (o->size() != n)
+      t->fail("orientation_deg",
+              fmt::format("has {} values but the robot has {} links ({}); give one orientation "
+                          "per link, in link order",
+                          o->size(), n, quoted_list(link_names(p))));
+    for (size_t i = 0; i < n; ++i) p.design.orientation[i] = wrap_two_pi(deg_to_rad((*o)[i]));
+  }
+  for (const std::string& name : t->strings_or("frozen", {})) {
+    int i = p.link_index(name);
+    if (i < 0)
+      t->fail("frozen", fmt::format("no link named '{}'{}", name, did_you_mean(name, link_names(p))));
+    p.design.frozen[i] = true;
+  }
+  t->finish();
+}
+
+void read_task(TomlTable& root, Project& p) {
+  auto t = root.subtable("task");
+  if (!t) return;
+  Task& task = p.task;
+  std::string type = t->choice_or("type", {"none", "open_loop", "point_navigation"}, "none");
+  task.type = type == "none" ? TaskType::none
+              : type == "open_loop" ? TaskType::open_loop
+                                    : TaskType::point_navigation;
+  if (task.type == TaskType::open_loop) {
+    std::string obj =
+        t->choice_or("objective", {"forward_distance", "turning", "displacement"}, "forward_distance");
+    task.objective = obj == "forward_distance" ? Objective::forward_distance
+                     : obj == "turning"        ? Objective::turning
+                                               : Objective::displacement;
+    task.direction = deg_to_rad(t->number_or("direction_deg", 0.0));
+    std::set<int> joints_seen;
+    std::vector<std::string> joint_names;
+    for (const auto& j : p.joints) joint_names.push_back(j.name);
+    for (TomlTable& g : t->table_array("gait")) {
+      GaitWave w;
+      std::string jn = g.string("joint");
+      w.joint = p.joint_index(jn);
+      if (w.joint < 0)
+        g.fail("joint", fmt::format("no joint named '{}'{}; joints: {}", jn,
+                                    did_you_mean(jn, joint_names), quoted_list(joint_names)));
+      if (!joints_seen.insert(w.joint).second)
+        g.fail("joint", fmt::format("joint '{}' already has a gait entry", jn));
+      w.wave = g.choice_or("wave", {"square", "sine"}, "square") == "square" ? Wave::square : Wave::sine;
+      w.amplitude = deg_to_rad(g.non_negative_or("amplitude_deg", 0.0));
+      w.frequency = g.positive_or("frequency", 2.0);
+      w.phase = deg_to_rad(g.number_or("phase_deg", 0.0));
+      w.offset = deg_to_rad(g.number_or("offset_deg", 0.0));
+      g.finish();
+      task.gait.push_back(w);
+    }
+    if (task.gait.empty() && !p.joints.empty())
+      t->fail_table("an open_loop task needs at least one [[task.gait]] entry");
+  } else if (task.type == TaskType::point_navigation) {
+    task.target_distance = t->non_negative_or("target_distance", 0.0);
+    task.arrival_radius = t->positive_or("arrival_radius", task.arrival_radius);
+    task.episode_seconds = t->positive_or("episode_seconds", task.episode_seconds);
+    task.arrival_bonus = t->non_negative_or("arrival_bonus", task.arrival_bonus);
+  }
+  t->finish();
+}
+
+void read_optimizer(TomlTable& root, Project& p) {
+  auto t = root.subtable("optimizer");
+  if (!t) return;
+  OptimizerSettings& o = p.optimizer;
+  o.method = t->choice_or(
+      "method", {"trust_region", "bo_rl", "random_rl", "fixed_rl", "joint_policy", "external", "nlopt"},
+      o.method);
+  long long seed = t->integer_or("seed", 0);
+  if (seed < 0) t->fail("seed", fmt::format("must be >= 0 (got {})", seed));
+  o.seed = static_cast<std::uint64_t>(seed);
+  o.budget_control_steps = t->integer_or("budget_control_steps", o.budget_control_steps);
+  if (o.budget_control_steps <= 0)
+    t->fail("budget_control_steps", fmt::format("must be > 0 (got {})", o.budget_control_steps));
+  long long workers = t->integer_or("workers", 0);
+  if (workers < 0 || workers > 256) t->fail("workers", "must be in 0..256 (0 = number of cores)");
+  o.workers = static_cast<int>(workers);
+  long long ppo = t->integer_or("ppo_iterations_per_design", o.ppo_iterations_per_design);
+  if (ppo < 1) t->fail("ppo_iterations_per_design", "must be >= 1");
+  o.ppo_iterations_per_design = static_cast<int>(ppo);
+  long long ev = t->integer_or("eval_episodes", o.eval_episodes);
+  if (ev < 1) t->fail("eval_episodes", "must be >= 1");
+  o.eval_episodes = static_cast<int>(ev);
+  o.external_command = t->string_or("external_command", "");
+  if (o.method == "external" && o.external_command.empty())
+    t->fail("external_command", "method 'external' needs external_command (a program that reads "
+                                "the problem as JSON on stdin and prints a design)");
+  o.nlopt_algorithm = t->choice_or("nlopt_algorithm",
+                                   {"LN_COBYLA", "LN_BOBYQA", "LN_NELDERMEAD", "LN_SBPLX",
+                                    "GN_DIRECT_L", "GN_CRS2_LM", "GN_ISRES"},
+                                   o.nlopt_algorithm);
+  if (auto tr = t->subtable("trust_region")) {
+    TrustRegionSettings& s = o.trust_region;
+    s.length_init = tr->positive_or("length_init", s.length_init);
+    s.length_min = tr->positive_or("length_min", s.length_min);
+    s.length_max = tr->positive_or("length_max", s.length_max);
+    if (!(s.length_min <= s.length_init && s.length_init <= s.length_max))
+      tr->fail_table(fmt::format("need length_min <= length_init <= length_max (got {}, {}, {})",
+                                 s.length_min, s.length_init, s.length_max));
+    long long st = tr->integer_or("success_tolerance", s.success_tolerance);
+    long long ft = tr->integer_or("failure_tolerance", s.failure_tolerance);
+    long long cand = tr->integer_or("candidates", s.candidates);
+    if (st < 1) tr->fail("success_tolerance", "must be >= 1");
+    if (ft < 0) tr->fail("failure_tolerance", "must be >= 0 (0 = max(4, free links))");
+    if (cand < 1 || cand > 1000000) tr->fail("candidates", "must be in 1..1000000");
+    s.success_tolerance = static_cast<int>(st);
+    s.failure_tolerance = static_cast<int>(ft);
+    s.candidates = static_cast<int>(cand);
+    tr->finish();
+  }
+  t->finish();
+}
+
+}  // namespace
+
+Project read_project(const std::string& file, const ScaleLibrary& scales) {
+  toml::table doc = parse_toml_file(file);
+  TomlTable root(doc, file, "");
+  Project p;
+  p.source_file = file;
+  read_header(root, p);
+  read_links(root, p, scales);
+  read_joints(root, p);
+  Topology topo = build_topology(p);
+  read_simulation(root, p);
+  read_initial(root, p, topo);
+  read_design(root, p);
+  read_task(root, p);
+  read_optimizer(root, p);
+  root.finish();
+  return p;
+}
+
+}  // namespace squama

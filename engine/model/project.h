@@ -1,0 +1,144 @@
+// The in-memory project: robot, simulation settings, initial state, design,
+// task and optimizer, as read from one TOML file (engine/io/project_reader.h).
+// SI units throughout; angles in radians.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/util/vec2.h"
+
+namespace squama {
+
+struct Link {
+  std::string name;
+  double length = 0.1;  // m, along the link's +x
+  double width = 0.02;  // m, along +y
+  double height = 0.02;  // m, along +z
+  double mass = 0.1;    // kg
+  std::string scale;    // scale type id
+  bool standalone = false;  // may be connected to nothing (its own body)
+  int line = 0;
+};
+
+struct Joint {
+  std::string name;
+  int parent = -1;  // link indices
+  int child = -1;
+  Vec2 parent_anchor;  // m, in the parent link frame
+  Vec2 child_anchor;   // m, in the child link frame
+  double rest_angle = 0.0;  // rad: initial joint angle and servo centre
+  double lower = -2.0944;   // rad, joint limits (LX-16A: +-120 deg)
+  double upper = 2.0944;
+  int servo_id = 1;      // bus id 0..253
+  double kp = 5.0;       // N*m/rad
+  double ki = 0.0;       // N*m/(rad*s)
+  double kd = 0.02;      // N*m*s/rad
+  double torque_limit = 1.67;  // N*m (LX-16A stall ~17 kg*cm)
+  double max_speed = 5.24;     // rad/s (LX-16A ~0.2 s / 60 deg)
+  int line = 0;
+};
+
+enum class SimMode { planar, contact };
+
+struct SimulationSettings {
+  SimMode mode = SimMode::planar;
+  double time_step = 1e-3;      // s
+  double control_rate = 2.0;    // Hz
+  double duration = 10.0;       // s, default length of a simulation
+  double gravity = 9.81;        // m/s^2
+  double friction_eps = 0.01;   // m/s, speed regularization
+  double friction_temperature = 0.0;  // smoothed support temperature (0 = exact)
+  double max_speed = 50.0;      // m/s, divergence guard
+};
+
+// Pose and rigid-body velocity of one body, given for one of its links.
+struct BodyInitial {
+  std::string link;  // empty: the default for every body
+  int link_index = -1;
+  Vec2 position;                // m, world
+  double heading = 0.0;         // rad
+  Vec2 velocity;                // m/s, of the named link's centre
+  double angular_velocity = 0.0;  // rad/s, whole body
+  int line = 0;
+};
+
+struct InitialState {
+  BodyInitial all;                  // applies to every body without its own entry
+  std::vector<BodyInitial> bodies;  // per-body overrides
+};
+
+struct Design {
+  std::vector<double> orientation;  // rad, one per link, in [0, 2pi)
+  std::vector<bool> frozen;         // one per link
+};
+
+enum class Wave { square, sine };
+
+struct GaitWave {
+  int joint = -1;
+  Wave wave = Wave::square;
+  double amplitude = 0.0;  // rad
+  double frequency = 2.0;  // Hz
+  double phase = 0.0;      // rad
+  double offset = 0.0;     // rad, added to the joint's rest angle
+};
+
+enum class TaskType { none, open_loop, point_navigation };
+enum class Objective { forward_distance, turning, displacement };
+
+struct Task {
+  TaskType type = TaskType::none;
+  // open loop
+  std::vector<GaitWave> gait;
+  Objective objective = Objective::forward_distance;
+  double direction = 0.0;  // rad, for Objective::displacement
+  // point navigation
+  double target_distance = 0.0;  // m; 0 = one body length
+  double arrival_radius = 0.05;  // m
+  double episode_seconds = 30.0;
+  double arrival_bonus = 1.0;
+};
+
+struct TrustRegionSettings {
+  double length_init = 0.8;
+  double length_min = 1.0 / 128.0;
+  double length_max = 1.6;
+  int success_tolerance = 3;
+  int failure_tolerance = 0;  // 0 = max(4, number of free links)
+  int candidates = 1000;
+};
+
+struct OptimizerSettings {
+  std::string method = "trust_region";
+  std::uint64_t seed = 0;
+  long long budget_control_steps = 1'000'000;
+  int workers = 0;  // 0 = number of cores
+  int ppo_iterations_per_design = 2;
+  int eval_episodes = 4;
+  std::string external_command;
+  std::string nlopt_algorithm = "LN_COBYLA";
+  TrustRegionSettings trust_region;
+};
+
+struct Project {
+  std::string name;
+  std::string description;
+  std::string source_file;
+  std::vector<Link> links;
+  std::vector<Joint> joints;
+  SimulationSettings sim;
+  InitialState initial;
+  Design design;
+  Task task;
+  OptimizerSettings optimizer;
+  int line_design = 0;
+
+  int link_index(const std::string& name) const;
+  int joint_index(const std::string& name) const;
+  double total_length() const;
+  double total_mass() const;
+};
+
+}  // namespace squama

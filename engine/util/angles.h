@@ -1,0 +1,25 @@
+// Angle helpers. SI inside: radians; degrees only at I/O in *_deg fields.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+namespace squama {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
+constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
+
+// Wraps to [0, 2*pi).
+inline double wrap_two_pi(double a) {
+  double w = std::fmod(a, 2.0 * kPi);
+  return w < 0 ? w + 2.0 * kPi : w;
+}
+
+// Wraps to (-pi, pi].
+inline double wrap_pi(double a) {
+  double w = wrap_two_pi(a);
+  return w > kPi ? w - 2.0 * kPi : w;
+}
+
+}  // namespace squama

@@ -1,0 +1,37 @@
+#include "test_paths.h"
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+
+namespace squama::test {
+
+namespace fs = std::filesystem;
+
+fs::path source_dir() { return SQUAMA_SOURCE_DIR; }
+fs::path project_path(const std::string& name) { return source_dir() / "projects" / name; }
+fs::path data_path(const std::string& rel) { return source_dir() / "tests" / "data" / rel; }
+fs::path squama_binary() { return SQUAMA_BINARY; }
+
+fs::path temp_dir(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("squama_test_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+CommandResult run_squama(const std::string& args) {
+  std::string cmd = "'" + squama_binary().string() + "' " + args + " 2>&1";
+  CommandResult r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace squama::test

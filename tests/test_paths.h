@@ -1,0 +1,23 @@
+// Paths and helpers shared by the tests: the source tree (projects/, scales/,
+// tests/data/) and the built executable.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace squama::test {
+
+std::filesystem::path source_dir();
+std::filesystem::path project_path(const std::string& name);  // projects/<name>
+std::filesystem::path data_path(const std::string& rel);       // tests/data/<rel>
+std::filesystem::path squama_binary();
+std::filesystem::path temp_dir(const std::string& name);       // fresh, empty
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr, interleaved
+};
+// Runs the built `squama` with the given arguments (shell-quoted by the caller).
+CommandResult run_squama(const std::string& args);
+
+}  // namespace squama::test
