@@ -9,5 +9,7 @@ namespace squama::app {
 
 void add_check_command(CLI::App& app);
 void add_scales_command(CLI::App& app);
+void add_simulate_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace squama::app

@@ -1,9 +1,37 @@
-file(GLOB_RECURSE SQUAMA_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(squama_engine STATIC ${SQUAMA_ENGINE_SOURCES})
-target_include_directories(squama_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(squama_engine
+# Three layers, each a static library:
+#   squama_core    data model, file readers, friction, reports (no Simbody)
+#   squama_sim     everything that includes Simbody headers (engine/sim/)
+#   squama_engine  tasks, learning, design, deployment: built on both
+file(GLOB_RECURSE SQUAMA_ALL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(SQUAMA_CORE_DIRS util io model scale friction report)
+set(SQUAMA_CORE_SOURCES "")
+foreach(dir ${SQUAMA_CORE_DIRS})
+  file(GLOB_RECURSE found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  list(APPEND SQUAMA_CORE_SOURCES ${found})
+endforeach()
+file(GLOB SQUAMA_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
+set(SQUAMA_ENGINE_SOURCES ${SQUAMA_ALL_SOURCES})
+list(REMOVE_ITEM SQUAMA_ENGINE_SOURCES ${SQUAMA_CORE_SOURCES} ${SQUAMA_SIM_SOURCES})
+
+add_library(squama_core STATIC ${SQUAMA_CORE_SOURCES})
+target_include_directories(squama_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(squama_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
-         SimTKsimbody SimTKmath SimTKcommon
+  PRIVATE tomlplusplus::tomlplusplus squama_warnings)
+target_compile_definitions(squama_core PUBLIC SQUAMA_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(squama_core PRIVATE SQUAMA_DEFAULT_DATA_DIR="${SQUAMA_DATA_DIR}")
+
+# C++17: Simbody 3.7's headers are ambiguous under C++20's rewritten comparison
+# operators. Assertions stay on (root CMakeLists.txt, sim/simbody_guard.h).
+add_library(squama_sim STATIC ${SQUAMA_SIM_SOURCES})
+set_target_properties(squama_sim PROPERTIES CXX_STANDARD 17)
+target_link_libraries(squama_sim
+  PUBLIC squama_core
+  PRIVATE SimTKsimbody SimTKmath SimTKcommon squama_warnings)
+# GCC 12 flags Simbody's inline small-vector code (-Warray-bounds false positive).
+target_compile_options(squama_sim PRIVATE -Wno-array-bounds)
+
+add_library(squama_engine STATIC ${SQUAMA_ENGINE_SOURCES})
+target_link_libraries(squama_engine
+  PUBLIC squama_sim squama_core
   PRIVATE tomlplusplus::tomlplusplus PkgConfig::NLOPT_CXX squama_warnings)
-target_compile_definitions(squama_engine PUBLIC SQUAMA_VERSION="${PROJECT_VERSION}")
-target_compile_definitions(squama_engine PRIVATE SQUAMA_DEFAULT_DATA_DIR="${SQUAMA_DATA_DIR}")

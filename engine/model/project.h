@@ -49,7 +49,10 @@ struct SimulationSettings {
   double duration = 10.0;       // s, default length of a simulation
   double gravity = 9.81;        // m/s^2
   double friction_eps = 0.01;   // m/s, speed regularization
-  double friction_temperature = 0.0;  // smoothed support temperature (0 = exact)
+  // Softmax temperature of the smoothed friction support (0 = the exact,
+  // discontinuous rule). 0.01 keeps the 1 ms step within 1% of an 8x smaller
+  // one on the Fig. 2 robot and stays within ~3% of the exact rule's limit.
+  double friction_temperature = 0.01;
   double max_speed = 50.0;      // m/s, divergence guard
 };
 

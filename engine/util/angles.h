@@ -2,11 +2,10 @@
 #pragma once
 
 #include <cmath>
-#include <numbers>
 
 namespace squama {
 
-constexpr double kPi = std::numbers::pi;
+constexpr double kPi = 3.14159265358979323846;
 constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
 constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 

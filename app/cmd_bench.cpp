@@ -1,0 +1,42 @@
+// `squama bench sim ...`: benchmarks that print JSON.
+#include <cstdio>
+
+#include "app/commands.h"
+#include "engine/bench/sim_bench.h"
+#include "engine/io/data_dir.h"
+#include "engine/util/user_error.h"
+
+namespace squama::app {
+
+void add_bench_command(CLI::App& app) {
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks (print JSON)");
+  bench->require_subcommand(1);
+  struct SimOptions {
+    std::vector<int> links{3, 5, 8};
+    std::string mode = "planar";
+    double seconds = 10.0;
+    int repeats = 3;
+  };
+  auto opt = std::make_shared<SimOptions>();
+  CLI::App* sim = bench->add_subcommand("sim", "Simulation speed of the benchmark chain robot");
+  sim->add_option("--links", opt->links, "Link counts")->capture_default_str();
+  sim->add_option("--mode", opt->mode, "planar or contact")
+      ->check(CLI::IsMember({"planar", "contact"}))->capture_default_str();
+  sim->add_option("--seconds", opt->seconds, "Simulated seconds per run")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  sim->add_option("--repeats", opt->repeats, "Runs per link count (median reported)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  sim->callback([opt] {
+    ScaleLibrary scales = ScaleLibrary::load(default_scales_dir());
+    nlohmann::json results = nlohmann::json::array();
+    for (int n : opt->links) {
+      if (n < 1) throw UserError("--links: each link count must be >= 1");
+      SimMode mode = opt->mode == "planar" ? SimMode::planar : SimMode::contact;
+      results.push_back(bench_json(bench_sim(n, mode, opt->seconds, opt->repeats, scales)));
+      std::fprintf(stderr, "bench sim: %d links done\n", n);
+    }
+    std::printf("%s\n", nlohmann::json{{"results", results}}.dump(2).c_str());
+  });
+}
+
+}  // namespace squama::app

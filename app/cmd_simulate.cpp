@@ -1,0 +1,56 @@
+// `squama simulate PROJECT [--design FILE] [--seconds T] --out DIR`
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "app/commands.h"
+#include "engine/io/data_dir.h"
+#include "engine/io/design_file.h"
+#include "engine/io/project_reader.h"
+#include "engine/task/open_loop_run.h"
+#include "engine/util/atomic_file.h"
+
+namespace squama::app {
+
+void add_simulate_command(CLI::App& app) {
+  struct Options {
+    std::string project, design, out, scales_dir;
+    double seconds = 0.0;
+    double sample_rate = 100.0;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Simulate a project's open-loop gait; write trajectory.csv and summary.json");
+  cmd->add_option("project", opt->project, "Project TOML file")->required();
+  cmd->add_option("--design", opt->design, "Design JSON {\"orientation_deg\": [...]} (default: the project's)");
+  cmd->add_option("--seconds", opt->seconds, "Simulated time [s] (default: simulation.duration)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--sample-rate", opt->sample_rate, "Trajectory rows per simulated second")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--out", opt->out, "Output directory")->required();
+  cmd->add_option("--scales", opt->scales_dir, "Scale library directory");
+  cmd->callback([opt] {
+    ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
+    Project p = read_project(opt->project, scales);
+    if (!opt->design.empty()) apply_design_file(opt->design, p);
+    double seconds = opt->seconds > 0 ? opt->seconds : p.sim.duration;
+    SimModel model(p, scales);
+    Simulator sim(model);
+    std::fprintf(stderr, "simulating %s: %.2f s at %.3g s steps...\n", opt->project.c_str(), seconds,
+                 p.sim.time_step);
+    OpenLoopRun run = run_open_loop(sim, seconds, 1.0 / opt->sample_rate);
+    std::string dir = opt->out;
+    write_file_atomic(dir + "/trajectory.csv", trajectory_csv(p, run.samples));
+    nlohmann::json summary = summary_json(run.summary);
+    summary["project"] = opt->project;
+    summary["orientation_deg"] = nlohmann::json::parse(design_file_json(p, p.design.orientation))["orientation_deg"];
+    write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+    const RunSummary& r = run.summary;
+    std::printf("com displacement %.4f m, forward %.4f m, path %.4f m, heading change %.1f deg, "
+                "%ld steps in %.2f s wall (%.1f us/step)\n",
+                r.com_displacement, r.forward_distance, r.com_path_length, r.heading_change * 57.29577951308232,
+                r.sim_steps, r.wall_seconds, 1e6 * r.wall_seconds / std::max(1L, r.sim_steps));
+    std::printf("wrote %s/trajectory.csv and %s/summary.json\n", dir.c_str(), dir.c_str());
+  });
+}
+
+}  // namespace squama::app

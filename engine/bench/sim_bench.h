@@ -1,0 +1,27 @@
+// `squama bench sim`: the benchmark chain robot (model/chain_robot.h) run
+// open loop for a fixed simulated time, median over repeats.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "engine/model/project.h"
+#include "engine/scale/scale_library.h"
+
+namespace squama {
+
+struct SimBenchResult {
+  int links = 0;
+  SimMode mode = SimMode::planar;
+  double us_per_step = 0.0;       // median wall time per physics step
+  double us_per_sim_ms = 0.0;     // median wall time per simulated millisecond
+  double realtime_factor = 0.0;   // simulated seconds per wall second
+  double com_displacement = 0.0;  // m
+  double time_step = 0.0;
+  int repeats = 0;
+};
+
+SimBenchResult bench_sim(int links, SimMode mode, double seconds, int repeats,
+                         const ScaleLibrary& scales);
+nlohmann::json bench_json(const SimBenchResult& r);
+
+}  // namespace squama

@@ -1,0 +1,52 @@
+#include "engine/model/rest_pose.h"
+
+namespace squama {
+
+Vec2 link_point(const LinkPose& pose, Vec2 local) {
+  return Vec2{pose.x, pose.y} + rotate(local, pose.theta);
+}
+
+const BodyInitial& initial_for_body(const Project& p, const Topology& t, int body) {
+  for (const BodyInitial& b : p.initial.bodies)
+    if (t.body_of_link[b.link_index] == body) return b;
+  return p.initial.all;
+}
+
+std::vector<LinkPose> rest_poses(const Project& p, const Topology& t) {
+  std::vector<LinkPose> pose(p.links.size());
+  // Relative placement: root at the origin, children by anchors (t.order has
+  // parents before children).
+  for (int link : t.order) {
+    int j = t.parent_joint[link];
+    if (j < 0) {
+      pose[link] = {};
+      continue;
+    }
+    const Joint& jt = p.joints[j];
+    const LinkPose& parent = pose[jt.parent];
+    LinkPose child;
+    child.theta = parent.theta + jt.rest_angle;
+    Vec2 anchor = link_point(parent, jt.parent_anchor);
+    Vec2 origin = anchor - rotate(jt.child_anchor, child.theta);
+    child.x = origin.x;
+    child.y = origin.y;
+    pose[link] = child;
+  }
+  // Rigidly move each body so its reference link sits at the initial pose.
+  for (int body = 0; body < t.body_count(); ++body) {
+    const BodyInitial& init = initial_for_body(p, t, body);
+    int ref = init.link_index >= 0 ? init.link_index : t.roots[body];
+    LinkPose r = pose[ref];
+    double dtheta = init.heading - r.theta;
+    for (size_t i = 0; i < pose.size(); ++i) {
+      if (t.body_of_link[i] != body) continue;
+      Vec2 rel = rotate(Vec2{pose[i].x - r.x, pose[i].y - r.y}, dtheta);
+      pose[i] = {init.position.x + rel.x, init.position.y + rel.y, pose[i].theta + dtheta};
+    }
+  }
+  return pose;
+}
+
+std::vector<LinkPose> rest_poses(const Project& p) { return rest_poses(p, build_topology(p)); }
+
+}  // namespace squama

@@ -1,0 +1,30 @@
+// Link poses of a robot at its rest joint angles, from the project's initial
+// state: each body placed so that its reference link (the one named in
+// [[initial.body]], else the root) has the given position and heading.
+#pragma once
+
+#include <vector>
+
+#include "engine/model/project.h"
+#include "engine/model/topology.h"
+
+namespace squama {
+
+struct LinkPose {
+  double x = 0.0;  // m, world
+  double y = 0.0;
+  double theta = 0.0;  // rad, heading of the link's +x axis
+};
+
+// The initial-state entry that applies to `body`.
+const BodyInitial& initial_for_body(const Project& project, const Topology& topology, int body);
+
+// Poses with every joint at its rest angle. Within a body:
+// child heading = parent heading + rest_angle, and the joint anchors coincide.
+std::vector<LinkPose> rest_poses(const Project& project, const Topology& topology);
+std::vector<LinkPose> rest_poses(const Project& project);
+
+// World position of a point given in a link's frame.
+Vec2 link_point(const LinkPose& pose, Vec2 local);
+
+}  // namespace squama

@@ -1,0 +1,94 @@
+#include "engine/sim/force_elements.h"
+
+namespace squama {
+
+using namespace SimTK;
+
+namespace {
+
+const Vector& vector_value(const AbstractValue& v) { return Value<Vector>::downcast(v).get(); }
+Vector& vector_value(AbstractValue& v) { return Value<Vector>::updDowncast(v).upd(); }
+
+}  // namespace
+
+void FrictionElement::realizeTopology(State& state) const {
+  Vector init(2 * model_.link_count(), 0.0);
+  for (int i = 0; i < model_.link_count(); ++i) init[2 * i] = 1.0;
+  orientation_var_ = impl_.forces.allocateDiscreteVariable(state, Stage::Dynamics, new Value<Vector>(init));
+}
+
+void FrictionElement::set_orientations(State& state, const std::vector<double>& orientation) const {
+  Vector& v = vector_value(impl_.forces.updDiscreteVariable(state, orientation_var_));
+  for (int i = 0; i < model_.link_count(); ++i) {
+    v[2 * i] = std::cos(orientation[i]);
+    v[2 * i + 1] = std::sin(orientation[i]);
+  }
+}
+
+Vec2 FrictionElement::orientation(const State& state, int link) const {
+  const Vector& cs = vector_value(impl_.forces.getDiscreteVariable(state, orientation_var_));
+  return {cs[2 * link], cs[2 * link + 1]};
+}
+
+template <class Sink>
+void FrictionElement::for_each_contact(const State& state, Sink&& sink) const {
+  const Vector& cs = vector_value(impl_.forces.getDiscreteVariable(state, orientation_var_));
+  const FrictionLaw& law = model_.friction_law();
+  for (const ContactPoint& c : model_.contacts()) {
+    const MobilizedBody& body = impl_.matter.getMobilizedBody(impl_.link_body[c.link]);
+    const Transform& X = body.getBodyTransform(state);
+    const SpatialVec& V = body.getBodyVelocity(state);
+    const Vec3 r = X.R() * Vec3(c.local.x, c.local.y, 0);
+    const Vec3 v = V[1] + V[0] % r;
+    // Scale frame in world = link heading + design orientation.
+    const double lc = X.R().x()[0], ls = X.R().x()[1];
+    const double dc = cs[2 * c.link], ds = cs[2 * c.link + 1];
+    Vec2 f = friction_force(model_.polygon(c.link), law, {v[0], v[1]}, lc * dc - ls * ds,
+                            ls * dc + lc * ds, c.fn);
+    sink(c, body, r, f);
+  }
+}
+
+void FrictionElement::calcForce(const State& state, Vector_<SpatialVec>& body_forces,
+                                Vector_<Vec3>&, Vector&) const {
+  for_each_contact(state, [&](const ContactPoint&, const MobilizedBody& body, const Vec3& r, Vec2 f) {
+    const Vec3 F(f.x, f.y, 0);
+    body_forces[body.getMobilizedBodyIndex()] += SpatialVec(r % F, F);
+  });
+}
+
+void FrictionElement::contact_forces(const State& state, std::vector<Vec2>& out) const {
+  out.clear();
+  for_each_contact(state, [&](const ContactPoint&, const MobilizedBody&, const Vec3&, Vec2 f) {
+    out.push_back(f);
+  });
+}
+
+void ServoElement::realizeTopology(State& state) const {
+  Vector init(2 * model_.joint_count(), 0.0);
+  for (int j = 0; j < model_.joint_count(); ++j) init[j] = model_.project().joints[j].rest_angle;
+  servo_var_ = impl_.forces.allocateDiscreteVariable(state, Stage::Dynamics, new Value<Vector>(init));
+}
+
+const Vector& ServoElement::servo_state(const State& state) const {
+  return vector_value(impl_.forces.getDiscreteVariable(state, servo_var_));
+}
+
+Vector& ServoElement::upd_servo_state(State& state) const {
+  return vector_value(impl_.forces.updDiscreteVariable(state, servo_var_));
+}
+
+ServoTorque ServoElement::torque(const State& state, int j) const {
+  const Vector& s = servo_state(state);
+  const int n = model_.joint_count();
+  return servo_torque(model_.servo(j), s[j], state.getQ()[impl_.joint_q[j]],
+                      state.getU()[impl_.joint_u[j]], s[n + j]);
+}
+
+void ServoElement::calcForce(const State& state, Vector_<SpatialVec>&, Vector_<Vec3>&,
+                             Vector& mobility_forces) const {
+  for (int j = 0; j < model_.joint_count(); ++j)
+    mobility_forces[impl_.joint_u[j]] += torque(state, j).torque;
+}
+
+}  // namespace squama

@@ -1,0 +1,107 @@
+#include "engine/sim/sim_model.h"
+
+#include <cmath>
+
+#include "engine/sim/force_elements.h"
+#include "engine/sim/sim_model_impl.h"
+#include "engine/util/check.h"
+#include "engine/util/user_error.h"
+
+namespace squama {
+
+using namespace SimTK;
+
+std::vector<ContactPoint> planar_contact_points(const Project& p) {
+  std::vector<ContactPoint> out;
+  const double a = 1.0 / (2.0 * std::sqrt(3.0));
+  for (size_t i = 0; i < p.links.size(); ++i) {
+    const Link& l = p.links[i];
+    double fn = 0.5 * l.mass * p.sim.gravity;
+    out.push_back({static_cast<int>(i), {a * l.length, 0.0}, fn});
+    out.push_back({static_cast<int>(i), {-a * l.length, 0.0}, fn});
+  }
+  return out;
+}
+
+namespace {
+
+Body::Rigid link_body(const Link& l) {
+  Inertia inertia = UnitInertia::brick(0.5 * l.length, 0.5 * l.width, 0.5 * l.height) * l.mass;
+  return Body::Rigid(MassProperties(l.mass, Vec3(0), inertia));
+}
+
+Transform planar_frame(Vec2 p) { return Transform(Rotation(), Vec3(p.x, p.y, 0)); }
+
+}  // namespace
+
+SimModel::SimModel(const Project& project, const ScaleLibrary& scales)
+    : project_(project), topology_(build_topology(project)), impl_(std::make_unique<SimModelImpl>()) {
+  if (project.sim.mode != SimMode::planar)
+    throw UserError(project.source_file + ": simulation.mode: 'contact' mode is not implemented yet; "
+                    "use mode = \"planar\"");
+  const int n = link_count();
+  for (const Link& l : project.links) polygons_.push_back(scales.at(l.scale).polygon);
+  for (const Joint& j : project.joints)
+    servos_.push_back({j.kp, j.ki, j.kd, j.torque_limit, j.max_speed, j.lower, j.upper});
+  law_.eps = project.sim.friction_eps;
+  law_.temperature = project.sim.friction_temperature;
+  for (int i = 0; i < n; ++i) {
+    if (law_.temperature > max_dissipative_temperature(polygons_[i]))
+      throw UserError(project.source_file + ": simulation.friction_temperature: " +
+                      std::to_string(law_.temperature) + " is too large for scale '" +
+                      project.links[i].scale + "' (max " +
+                      std::to_string(max_dissipative_temperature(polygons_[i])) +
+                      " keeps friction dissipative)");
+  }
+  contacts_ = planar_contact_points(project);
+  steps_per_control_ =
+      static_cast<int>(std::lround(1.0 / (project.sim.control_rate * project.sim.time_step)));
+
+  SimModelImpl& m = *impl_;
+  m.link_body.resize(n);
+  // Planar mode: the ground plane is horizontal and hinge axes vertical, so
+  // gravity does no work; each link carries its own weight (normal force m g).
+  for (int link : topology_.order) {
+    const Link& l = project.links[link];
+    int j = topology_.parent_joint[link];
+    if (j < 0) {
+      MobilizedBody::Planar root(m.matter.Ground(), Transform(), link_body(l), Transform());
+      m.link_body[link] = root.getMobilizedBodyIndex();
+    } else {
+      const Joint& jt = project.joints[j];
+      MobilizedBody& parent = m.matter.updMobilizedBody(m.link_body[jt.parent]);
+      MobilizedBody::Pin pin(parent, planar_frame(jt.parent_anchor), link_body(l),
+                             planar_frame(jt.child_anchor));
+      m.link_body[link] = pin.getMobilizedBodyIndex();
+    }
+  }
+  auto* friction = new FrictionElement(*this, m);
+  auto* servo = new ServoElement(*this, m);
+  Force::Custom(m.forces, friction);  // the force subsystem takes ownership
+  Force::Custom(m.forces, servo);
+  m.friction = friction;
+  m.servo = servo;
+  m.system.realizeTopology();
+  const State& s = m.system.getDefaultState();
+  m.nu = s.getNU();
+  for (const Joint& jt : project.joints) {
+    const MobilizedBody& b = m.matter.getMobilizedBody(m.link_body[jt.child]);
+    m.joint_u.push_back(b.getFirstUIndex(s));
+    m.joint_q.push_back(b.getFirstQIndex(s));
+  }
+  SQUAMA_ASSERT(m.nu == planar_dofs(topology_, project), "planar DOF count");
+  m.joints_to_root.resize(n);
+  m.root_u.resize(n);
+  for (int i = 0; i < n; ++i) {
+    int link = i;
+    while (topology_.parent_joint[link] >= 0) {
+      m.joints_to_root[i].push_back(topology_.parent_joint[link]);
+      link = project.joints[topology_.parent_joint[link]].parent;
+    }
+    m.root_u[i] = m.matter.getMobilizedBody(m.link_body[link]).getFirstUIndex(s);
+  }
+}
+
+SimModel::~SimModel() = default;
+
+}  // namespace squama

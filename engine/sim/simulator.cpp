@@ -1,0 +1,282 @@
+#include "engine/sim/simulator.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "engine/friction/friction_jacobian.h"
+#include "engine/sim/force_elements.h"
+#include "engine/util/check.h"
+
+namespace squama {
+
+using SimTK::Stage;
+
+struct Simulator::State {
+  SimTK::State state;
+  SimTK::Matrix M;          // mass matrix (work space)
+  Eigen::MatrixXd A;        // M + h * implicit servo and friction terms
+  Eigen::VectorXd rhs, du;
+  Eigen::MatrixXd Jc;       // 2 x n contact point Jacobian (work space)
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  std::vector<Vec2> joint_world;  // joint axis locations (work space)
+};
+
+Simulator::Simulator(const SimModel& model) : model_(&model), s_(std::make_unique<State>()) {
+  const SimModelImpl& m = model.impl();
+  s_->state = m.system.getDefaultState();
+  s_->A.resize(m.nu, m.nu);
+  s_->rhs.resize(m.nu);
+  s_->du.resize(m.nu);
+  s_->Jc.resize(2, m.nu);
+  s_->lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m.nu);
+  s_->joint_world.resize(model.joint_count());
+  m.friction->set_orientations(s_->state, model.project().design.orientation);
+  reset();
+}
+
+Simulator::~Simulator() = default;
+
+double Simulator::time() const { return s_->state.getTime(); }
+
+void Simulator::reset() {
+  const SimModelImpl& m = model_->impl();
+  const Project& p = model_->project();
+  const Topology& topo = model_->topology();
+  SimTK::State& st = s_->state;
+  st.setTime(0.0);
+  std::vector<LinkPose> pose = rest_poses(p, topo);
+  SimTK::Vector& q = st.updQ();
+  SimTK::Vector& u = st.updU();
+  u = 0.0;
+  for (int body = 0; body < topo.body_count(); ++body) {
+    int root = topo.roots[body];
+    const SimTK::MobilizedBody& b = m.matter.getMobilizedBody(m.link_body[root]);
+    int qi = b.getFirstQIndex(st), ui = b.getFirstUIndex(st);
+    q[qi] = pose[root].theta;
+    q[qi + 1] = pose[root].x;
+    q[qi + 2] = pose[root].y;
+    // Rigid-body motion given for the reference link.
+    const BodyInitial& init = initial_for_body(p, topo, body);
+    int ref = init.link_index >= 0 ? init.link_index : root;
+    Vec2 r{pose[root].x - pose[ref].x, pose[root].y - pose[ref].y};
+    double w = init.angular_velocity;
+    u[ui] = w;
+    u[ui + 1] = init.velocity.x - w * r.y;
+    u[ui + 2] = init.velocity.y + w * r.x;
+  }
+  for (int j = 0; j < model_->joint_count(); ++j) q[m.joint_q[j]] = p.joints[j].rest_angle;
+  targets_.assign(model_->joint_count(), 0.0);
+  SimTK::Vector& servo = m.servo->upd_servo_state(st);
+  for (int j = 0; j < model_->joint_count(); ++j) {
+    targets_[j] = p.joints[j].rest_angle;
+    servo[j] = targets_[j];
+    servo[model_->joint_count() + j] = 0.0;
+  }
+  steps_ = 0;
+}
+
+void Simulator::set_orientations(const std::vector<double>& orientation) {
+  SQUAMA_ASSERT(static_cast<int>(orientation.size()) == model_->link_count(), "one orientation per link");
+  model_->impl().friction->set_orientations(s_->state, orientation);
+}
+
+void Simulator::set_targets(const std::vector<double>& targets) {
+  SQUAMA_ASSERT(targets.size() == targets_.size(), "one target per joint");
+  for (size_t j = 0; j < targets.size(); ++j) {
+    const ServoParams& sp = model_->servo(static_cast<int>(j));
+    targets_[j] = std::clamp(targets[j], sp.lower, sp.upper);
+  }
+}
+
+void Simulator::step() {
+  const SimModelImpl& m = model_->impl();
+  SimTK::State& st = s_->state;
+  const double h = model_->project().sim.time_step;
+  const int nj = model_->joint_count();
+  const int n = m.nu;
+  // 1. Servo setpoints slew toward their targets (the value at the step's end).
+  {
+    SimTK::Vector& servo = m.servo->upd_servo_state(st);
+    for (int j = 0; j < nj; ++j)
+      servo[j] = slew(servo[j], targets_[j], model_->servo(j).max_speed, h);
+  }
+  // 2. Explicit accelerations with every force (friction, servo) at (q, u).
+  m.system.realize(st, Stage::Acceleration);
+  const SimTK::Vector& udot = st.getUDot();
+  const SimTK::Vector& u0 = st.getU();
+  // 3. Implicit servo terms: with tau(q + h u+, u+) linearized,
+  //    (M + h (d + h k) P) du = h (M udot - h k u)  on the joint coordinates.
+  m.matter.calcM(st, s_->M);
+  Eigen::MatrixXd& A = s_->A;
+  Eigen::VectorXd& rhs = s_->rhs;
+  for (int r = 0; r < n; ++r) {
+    double acc = 0.0;
+    for (int c = 0; c < n; ++c) {
+      A(r, c) = s_->M(r, c);
+      acc += s_->M(r, c) * udot[c];
+    }
+    rhs[r] = acc;
+  }
+  for (int j = 0; j < nj; ++j) {
+    ServoTorque t = m.servo->torque(st, j);
+    int k = m.joint_u[j];
+    A(k, k) += h * (t.implicit_d + h * t.implicit_k);
+    rhs[k] -= h * t.implicit_k * u0[k];
+  }
+  add_implicit_friction(h);
+  s_->lu.compute(A);
+  s_->du.noalias() = s_->lu.solve(rhs);
+  // 4. Semi-implicit Euler: u+ = u + h du, q+ = q + h u+ (qdot = u for Planar and Pin).
+  SimTK::Vector& u = st.updU();
+  for (int i = 0; i < n; ++i) u[i] += h * s_->du[i];
+  SimTK::Vector& q = st.updQ();
+  for (int i = 0; i < n; ++i) q[i] += h * u[i];
+  // 5. Integral of the tracking error (frozen while saturated: anti-windup).
+  {
+    SimTK::Vector& servo = m.servo->upd_servo_state(st);
+    for (int j = 0; j < nj; ++j) {
+      const ServoParams& sp = model_->servo(j);
+      if (sp.ki <= 0.0) continue;
+      double e = servo[j] - q[m.joint_q[j]];
+      double pid = sp.kp * e + sp.ki * servo[nj + j];
+      if (std::abs(pid) < sp.torque_limit) servo[nj + j] += h * e;
+    }
+  }
+  st.setTime(st.getTime() + h);
+  ++steps_;
+  check_finite();
+}
+
+void Simulator::add_implicit_friction(double h) {
+  // A -= h * Jc^T (df/dv) Jc for every contact, Jc the point's 2 x n velocity
+  // Jacobian: the root's (omega, vx, vy) columns and one column per joint on the
+  // path to the root (rotation about the joint's axis).
+  const SimModelImpl& m = model_->impl();
+  const SimTK::State& st = s_->state;
+  const Project& p = model_->project();
+  for (int j = 0; j < model_->joint_count(); ++j) {
+    const SimTK::Transform& X = m.matter.getMobilizedBody(m.link_body[p.joints[j].child]).getBodyTransform(st);
+    SimTK::Vec3 a = X * SimTK::Vec3(p.joints[j].child_anchor.x, p.joints[j].child_anchor.y, 0);
+    s_->joint_world[j] = {a[0], a[1]};
+  }
+  Eigen::MatrixXd& A = s_->A;
+  Eigen::MatrixXd& Jc = s_->Jc;
+  for (const ContactPoint& c : model_->contacts()) {
+    const SimTK::MobilizedBody& body = m.matter.getMobilizedBody(m.link_body[c.link]);
+    const SimTK::Transform& X = body.getBodyTransform(st);
+    SimTK::Vec3 pw = X * SimTK::Vec3(c.local.x, c.local.y, 0);
+    SimTK::Vec3 vw = body.findStationVelocityInGround(st, SimTK::Vec3(c.local.x, c.local.y, 0));
+    const double lc = X.R().x()[0], ls = X.R().x()[1];
+    Vec2 d = model_->impl().friction->orientation(st, c.link);
+    Mat2 D = friction_force_jacobian(model_->polygon(c.link), model_->friction_law(), {vw[0], vw[1]},
+                                     lc * d.x - ls * d.y, ls * d.x + lc * d.y, c.fn,
+                                     JacobianPart::speed);
+    Jc.setZero();
+    int ru = m.root_u[c.link];
+    int root = model_->topology().roots[model_->topology().body_of_link[c.link]];
+    const SimTK::Vec3& o = m.matter.getMobilizedBody(m.link_body[root]).getBodyOriginLocation(st);
+    Jc(0, ru) = -(pw[1] - o[1]);
+    Jc(1, ru) = pw[0] - o[0];
+    Jc(0, ru + 1) = 1.0;
+    Jc(1, ru + 2) = 1.0;
+    for (int j : m.joints_to_root[c.link]) {
+      int k = m.joint_u[j];
+      Jc(0, k) = -(pw[1] - s_->joint_world[j].y);
+      Jc(1, k) = pw[0] - s_->joint_world[j].x;
+    }
+    Eigen::Matrix2d De;
+    De << D.xx, D.xy, D.yx, D.yy;
+    A.noalias() -= h * (Jc.transpose() * De * Jc);
+  }
+}
+
+void Simulator::check_finite() const {
+  const SimTK::State& st = s_->state;
+  const SimTK::Vector& u = st.getU();
+  const SimTK::Vector& q = st.getQ();
+  const double vmax = model_->project().sim.max_speed;
+  bool finite = true, fast = false;
+  for (int i = 0; i < u.size(); ++i) {
+    finite = finite && std::isfinite(u[i]) && std::isfinite(q[i]);
+    fast = fast || std::abs(u[i]) > vmax;  // cheap trigger for the exact per-link check
+  }
+  if (!finite)
+    throw SimulationDiverged(fmt::format(
+        "{}: simulation diverged at t = {:.4f} s: the state became non-finite (NaN/inf); try a "
+        "smaller simulation.time_step or softer servo gains",
+        model_->project().source_file, st.getTime()));
+  if (!fast) return;
+  std::vector<Vec2> lin;
+  std::vector<double> ang;
+  link_velocities(lin, ang);
+  for (size_t i = 0; i < lin.size(); ++i) {
+    double speed = norm(lin[i]) + std::abs(ang[i]) * 0.5 * model_->project().links[i].length;
+    if (speed > vmax)
+      throw SimulationDiverged(fmt::format(
+          "{}: simulation diverged at t = {:.4f} s: link '{}' reached {:.3g} m/s "
+          "(simulation.max_speed = {} m/s); try a smaller simulation.time_step or softer servo gains",
+          model_->project().source_file, st.getTime(), model_->project().links[i].name, speed, vmax));
+  }
+}
+
+void Simulator::link_poses(std::vector<LinkPose>& out) const {
+  const SimModelImpl& m = model_->impl();
+  m.system.realize(s_->state, Stage::Position);
+  out.resize(model_->link_count());
+  for (int i = 0; i < model_->link_count(); ++i) {
+    const SimTK::Transform& X = m.matter.getMobilizedBody(m.link_body[i]).getBodyTransform(s_->state);
+    out[i] = {X.p()[0], X.p()[1], std::atan2(X.R().x()[1], X.R().x()[0])};
+  }
+}
+
+void Simulator::link_velocities(std::vector<Vec2>& linear, std::vector<double>& angular) const {
+  const SimModelImpl& m = model_->impl();
+  m.system.realize(s_->state, Stage::Velocity);
+  linear.resize(model_->link_count());
+  angular.resize(model_->link_count());
+  for (int i = 0; i < model_->link_count(); ++i) {
+    const SimTK::SpatialVec& V = m.matter.getMobilizedBody(m.link_body[i]).getBodyVelocity(s_->state);
+    linear[i] = {V[1][0], V[1][1]};
+    angular[i] = V[0][2];
+  }
+}
+
+void Simulator::joint_angles(std::vector<double>& out) const {
+  out.resize(model_->joint_count());
+  for (int j = 0; j < model_->joint_count(); ++j) out[j] = s_->state.getQ()[model_->impl().joint_q[j]];
+}
+
+void Simulator::joint_rates(std::vector<double>& out) const {
+  out.resize(model_->joint_count());
+  for (int j = 0; j < model_->joint_count(); ++j) out[j] = s_->state.getU()[model_->impl().joint_u[j]];
+}
+
+Vec2 Simulator::center_of_mass() const {
+  std::vector<LinkPose> pose;
+  link_poses(pose);
+  Vec2 c;
+  double mass = 0.0;
+  for (int i = 0; i < model_->link_count(); ++i) {
+    double mi = model_->project().links[i].mass;
+    c = c + mi * Vec2{pose[i].x, pose[i].y};
+    mass += mi;
+  }
+  return (1.0 / mass) * c;
+}
+
+double Simulator::kinetic_energy() const {
+  const SimModelImpl& m = model_->impl();
+  m.system.realize(s_->state, Stage::Velocity);
+  return m.matter.calcKineticEnergy(s_->state);
+}
+
+void Simulator::contact_forces(std::vector<Vec2>& out) const {
+  const SimModelImpl& m = model_->impl();
+  m.system.realize(s_->state, Stage::Velocity);
+  m.friction->contact_forces(s_->state, out);
+}
+
+}  // namespace squama

@@ -1,0 +1,72 @@
+// One simulated robot (per worker): its Simbody state on a shared SimModel,
+// the servo commands, and a fixed-step integrator (see step()).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "engine/model/rest_pose.h"
+#include "engine/sim/sim_model.h"
+#include "engine/util/user_error.h"
+
+namespace squama {
+
+// A simulation that blew up (non-finite state or runaway speed).
+struct SimulationDiverged : UserError {
+  using UserError::UserError;
+};
+
+class Simulator {
+ public:
+  explicit Simulator(const SimModel& model);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  const SimModel& model() const { return *model_; }
+
+  // Back to the project's initial state (rest joint angles, initial pose and
+  // velocities), time 0, servo setpoints and targets at the rest angles.
+  // Keeps the current scale orientations.
+  void reset();
+  // Scale orientation d_i [rad] per link (the design).
+  void set_orientations(const std::vector<double>& orientation);
+  // Servo targets [rad] per joint, clamped to the joint limits.
+  void set_targets(const std::vector<double>& targets);
+
+  // One fixed step of simulation.time_step: linearly implicit Euler. Every
+  // force is evaluated at (q, u); the servo PD terms, joint stops and the
+  // friction's velocity derivative are treated implicitly, so the stiff parts
+  // (servo damping ~ I/kd ~ 1 ms, friction near rest ~ eps/(mu g) ~ 1 ms)
+  // stay stable and accurate at 1 ms. Throws SimulationDiverged.
+  void step();
+  void run(long steps) {
+    for (long i = 0; i < steps; ++i) step();
+  }
+
+  double time() const;
+  long steps_taken() const { return steps_; }
+
+  // Observations (each realizes the state as needed).
+  void link_poses(std::vector<LinkPose>& out) const;
+  void link_velocities(std::vector<Vec2>& linear, std::vector<double>& angular) const;
+  void joint_angles(std::vector<double>& out) const;
+  void joint_rates(std::vector<double>& out) const;
+  const std::vector<double>& targets() const { return targets_; }
+  Vec2 center_of_mass() const;
+  double kinetic_energy() const;
+  // Friction force [N, world] per contact point (model().contacts() order).
+  void contact_forces(std::vector<Vec2>& out) const;
+
+ private:
+  void check_finite() const;
+  void add_implicit_friction(double h);
+
+  const SimModel* model_;
+  struct State;
+  std::unique_ptr<State> s_;
+  std::vector<double> targets_;
+  long steps_ = 0;
+};
+
+}  // namespace squama

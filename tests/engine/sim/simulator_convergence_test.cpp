@@ -1,0 +1,55 @@
+// The default step is accurate: the COM displacement (summary.json's
+// com_displacement_m) after 10 s is within 2% of the same run at an 8x
+// smaller step. The final heading is compared too, loosely: lateral drift
+// over 10 s amplifies tiny heading differences.
+#include <catch2/catch.hpp>
+
+#include "engine/io/project_reader.h"
+#include "engine/model/chain_robot.h"
+#include "engine/task/open_loop_run.h"
+#include "test_paths.h"
+
+using namespace squama;
+
+namespace {
+
+const ScaleLibrary& library() {
+  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
+  return lib;
+}
+
+RunSummary run(Project p, double dt, double seconds) {
+  p.sim.time_step = dt;
+  SimModel model(p, library());
+  Simulator sim(model);
+  return run_open_loop(sim, seconds, 0.0).summary;
+}
+
+void check_converged(const Project& p, double seconds) {
+  const double h = p.sim.time_step;
+  RunSummary coarse = run(p, h, seconds);
+  RunSummary fine = run(p, h / 8, seconds);
+  INFO(p.name << ": displacement " << coarse.com_displacement << " m vs " << fine.com_displacement
+              << " m, heading change " << coarse.heading_change << " vs " << fine.heading_change);
+  CHECK(fine.com_displacement > 0.1);  // the gait really moves the robot
+  CHECK(std::abs(coarse.com_displacement - fine.com_displacement) <= 0.02 * fine.com_displacement);
+  CHECK(std::abs(coarse.heading_change - fine.heading_change) < 0.1);  // rad
+}
+
+}  // namespace
+
+TEST_CASE("simulator: 3-link +-90 deg square wave at the default step is within 2% of an 8x smaller step") {
+  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), library());
+  check_converged(p, 10.0);
+}
+
+TEST_CASE("simulator: 5-link travelling sine at the default step is within 2% of an 8x smaller step") {
+  ChainSpec spec;
+  spec.links = 5;
+  check_converged(make_chain_robot(spec), 10.0);
+}
+
+TEST_CASE("simulator: the Fig. 2 two-link robot at the default step is within 2% of an 8x smaller step") {
+  Project p = read_project(test::project_path("fig2_directional.toml").string(), library());
+  check_converged(p, 10.0);
+}
