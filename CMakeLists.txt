@@ -43,6 +43,7 @@ pkg_check_modules(NLOPT_CXX REQUIRED IMPORTED_TARGET nlopt_cxx)
 set(SQUAMA_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(engine)
+add_subdirectory(fabrication)
 add_subdirectory(app)
 
 include(CTest)

@@ -1,5 +1,5 @@
 file(GLOB SQUAMA_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(squama ${SQUAMA_APP_SOURCES})
 set_target_properties(squama PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(squama PRIVATE squama_engine CLI11::CLI11 squama_warnings)
+target_link_libraries(squama PRIVATE squama_engine squama_fabrication CLI11::CLI11 squama_warnings)
 target_compile_definitions(squama PRIVATE SQUAMA_DATA_DIR="${SQUAMA_DATA_DIR}")

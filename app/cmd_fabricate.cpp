@@ -1,0 +1,51 @@
+// `squama fabricate PROJECT [--design FILE] --out DIR`: printable chassis and
+// scale parts (STL, mm), the assembly (3MF) and a bill of materials.
+// `squama fabricate --write-source-meshes DIR` regenerates meshes/*.stl.
+#include <cstdio>
+
+#include "app/commands.h"
+#include "engine/io/data_dir.h"
+#include "engine/io/project_reader.h"
+#include "engine/util/user_error.h"
+#include "fabrication/design_input.h"
+#include "fabrication/fabricate.h"
+
+namespace squama::app {
+
+void add_fabricate_command(CLI::App& app) {
+  struct Options {
+    std::string project, design, out, scales_dir, source_meshes;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("fabricate", "Chassis, scale parts, assembly and bill of materials");
+  cmd->add_option("project", opt->project, "Project TOML file");
+  cmd->add_option("--design", opt->design, "Design JSON {\"orientation_deg\": [...]} (default: the project's [design])");
+  cmd->add_option("--out", opt->out, "Output directory");
+  cmd->add_option("--scales", opt->scales_dir, "Scale library directory (default: shipped scales/)");
+  cmd->add_option("--write-source-meshes", opt->source_meshes,
+                  "Regenerate the shipped part meshes (scale_sawtooth, scale_pad, servo_lx16a) into DIR");
+  cmd->callback([opt] {
+    if (!opt->source_meshes.empty()) {
+      for (const auto& f : fab::write_source_meshes(opt->source_meshes))
+        std::printf("wrote %s/%s\n", opt->source_meshes.c_str(), f.c_str());
+      if (opt->project.empty()) return;
+    }
+    if (opt->project.empty() || opt->out.empty())
+      throw UserError("fabricate: give a PROJECT and --out DIR (or --write-source-meshes DIR)");
+    ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
+    Project p = read_project(opt->project, scales);
+    std::vector<double> orientation =
+        opt->design.empty() ? p.design.orientation : fab::read_design_orientation(opt->design, p);
+    fab::FabricationResult r = fab::fabricate(p, scales, orientation, fab::ChassisParams{});
+    fab::write_fabrication(r, opt->out);
+    for (size_t i = 0; i < r.bom.links.size(); ++i) {
+      const auto& l = r.bom.links[i];
+      std::printf("link %-12s %6.1f deg  %2d slots (%d at edge, %d at mounts dropped)  %.3f s\n",
+                  l.name.c_str(), l.orientation_deg, l.slots, l.dropped_edge, l.dropped_mount,
+                  r.timing[i].seconds);
+    }
+    std::printf("wrote %zu files to %s in %.3f s\n", r.files.size(), opt->out.c_str(), r.total_seconds);
+  });
+}
+
+}  // namespace squama::app

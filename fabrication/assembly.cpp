@@ -1,0 +1,62 @@
+#include "fabrication/assembly.h"
+
+#include <cmath>
+
+#include "engine/model/topology.h"
+#include "fabrication/chassis_mesh.h"
+
+namespace squama::fab {
+
+namespace {
+
+constexpr double kBodySpacing = 0.1;  // m between separate bodies along y
+
+Pose2 compose(const Pose2& a, Vec2 local, double turn) {
+  return {a.position + rotate(local, a.heading), a.heading + turn};
+}
+
+NamedMesh placed(const std::string& name, const TriMesh& m, const Pose2& pose) {
+  return {name, to_file_millimetres(transformed(m, pose.heading, {pose.position.x, pose.position.y, 0}))};
+}
+
+}  // namespace
+
+std::vector<Pose2> rest_link_poses(const Project& project) {
+  const Topology topo = build_topology(project);
+  std::vector<Pose2> pose(project.links.size());
+  for (int b = 0; b < topo.body_count(); ++b) pose[topo.roots[b]] = {{0.0, b * kBodySpacing}, 0.0};
+  for (int link : topo.order) {
+    for (int j : topo.child_joints[link]) {
+      const Joint& joint = project.joints[j];
+      const Pose2 at = compose(pose[link], joint.parent_anchor, joint.rest_angle);
+      pose[joint.child] = compose(at, -joint.child_anchor, 0.0);
+    }
+  }
+  return pose;
+}
+
+std::vector<NamedMesh> assembly_meshes(const AssemblyInput& in) {
+  const Project& p = *in.project;
+  const std::vector<Pose2> pose = rest_link_poses(p);
+  std::vector<NamedMesh> out;
+  for (size_t i = 0; i < p.links.size(); ++i) {
+    const std::string& name = p.links[i].name;
+    out.push_back(placed(name + "_chassis", (*in.chassis)[i], pose[i]));
+    const ChassisLayout& lay = (*in.layouts)[i];
+    for (size_t s = 0; s < lay.slots.size(); ++s) {
+      const TriMesh scale = mounted_scale((*in.link_scale)[i], lay.slots[s], lay.thickness);
+      out.push_back(placed(name + "_scale_" + std::to_string(s + 1), scale, pose[i]));
+    }
+  }
+  for (const Joint& joint : p.joints) {
+    // On top of the parent plate, horn axis on the anchor, body toward the parent's centre.
+    const Vec2 a = joint.parent_anchor;
+    const double toward_centre = std::atan2(-a.y, -a.x);
+    Pose2 at = compose(pose[joint.parent], a, toward_centre);
+    TriMesh servo = transformed(*in.servo, 0.0, {0, 0, (*in.layouts)[joint.parent].thickness});
+    out.push_back(placed("servo_" + joint.name, servo, at));
+  }
+  return out;
+}
+
+}  // namespace squama::fab

@@ -1,0 +1,62 @@
+#include "fabrication/bill_of_materials.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace squama::fab {
+
+double BillOfMaterials::printed_volume_mm3() const {
+  double v = 0;
+  for (const BomPart& p : parts)
+    if (!p.file.empty() && p.kind != "servo") v += p.count * p.volume_mm3;
+  return v;
+}
+
+std::string bom_json(const BillOfMaterials& bom) {
+  nlohmann::json j;
+  j["project"] = bom.project;
+  j["units"] = {{"length", "mm"}, {"area", "mm^2"}, {"volume", "mm^3"}, {"angle", "deg"}};
+  j["parts"] = nlohmann::json::array();
+  for (const BomPart& p : bom.parts)
+    j["parts"].push_back({{"name", p.name}, {"kind", p.kind}, {"file", p.file}, {"count", p.count},
+                          {"printed_area_mm2", p.printed_area_mm2}, {"volume_mm3", p.volume_mm3},
+                          {"triangles", p.triangles}});
+  j["links"] = nlohmann::json::array();
+  for (const BomLink& l : bom.links)
+    j["links"].push_back({{"name", l.name}, {"scale", l.scale}, {"orientation_deg", l.orientation_deg},
+                          {"slots", l.slots}, {"grid_slots", l.grid_slots},
+                          {"dropped_outside_margin", l.dropped_edge},
+                          {"dropped_near_mounts", l.dropped_mount}, {"mount_holes", l.mount_holes}});
+  j["servos"] = nlohmann::json::array();
+  for (const BomServo& s : bom.servos)
+    j["servos"].push_back({{"joint", s.joint}, {"servo_id", s.servo_id}, {"parent", s.parent},
+                           {"child", s.child}, {"model", "LX-16A"}});
+  const double v = bom.printed_volume_mm3();
+  j["filament"] = {{"volume_mm3", v}, {"volume_cm3", v / 1000.0}, {"infill", "solid (100 %)"}};
+  return j.dump(2) + "\n";
+}
+
+std::string bom_markdown(const BillOfMaterials& bom) {
+  std::string s = fmt::format("# Bill of materials: {}\n\n## Parts\n\n", bom.project);
+  s += "| part | kind | file | count | printed area (mm²) | volume each (mm³) |\n";
+  s += "| --- | --- | --- | ---: | ---: | ---: |\n";
+  for (const BomPart& p : bom.parts)
+    s += fmt::format("| {} | {} | {} | {} | {:.1f} | {:.1f} |\n", p.name, p.kind,
+                     p.file.empty() ? "(bought)" : p.file, p.count, p.printed_area_mm2, p.volume_mm3);
+  s += "\n## Scales per link\n\n";
+  s += "| link | scale | orientation (deg) | slots | grid | dropped at edge | dropped at mounts |\n";
+  s += "| --- | --- | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const BomLink& l : bom.links)
+    s += fmt::format("| {} | {} | {:.1f} | {} | {} | {} | {} |\n", l.name, l.scale, l.orientation_deg,
+                     l.slots, l.grid_slots, l.dropped_edge, l.dropped_mount);
+  s += "\n## Servos (LX-16A)\n\n| joint | servo id | parent | child |\n| --- | ---: | --- | --- |\n";
+  for (const BomServo& sv : bom.servos)
+    s += fmt::format("| {} | {} | {} | {} |\n", sv.joint, sv.servo_id, sv.parent, sv.child);
+  const double v = bom.printed_volume_mm3();
+  s += fmt::format("\nEstimated filament: {:.0f} mm³ = {:.2f} cm³ (solid infill; slicer settings "
+                   "will lower it).\n",
+                   v, v / 1000.0);
+  return s;
+}
+
+}  // namespace squama::fab

@@ -1,0 +1,48 @@
+// The bill of materials of a fabricated robot, as data and as JSON / Markdown.
+// Lengths in the files are millimetres, volumes mm^3 (and cm^3), angles degrees.
+// Filament volume assumes solid (100 %) infill: an upper bound for slicing.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace squama::fab {
+
+struct BomPart {
+  std::string name;
+  std::string kind;  // "chassis" | "scale" | "servo"
+  std::string file;  // relative to the output directory; empty for bought parts
+  int count = 0;
+  double printed_area_mm2 = 0.0;  // per part, top surface projected on the bed
+  double volume_mm3 = 0.0;        // per part
+  int triangles = 0;
+};
+
+struct BomLink {
+  std::string name;
+  std::string scale;
+  double orientation_deg = 0.0;
+  int slots = 0;           // scales mounted
+  int grid_slots = 0;      // grid positions on the plate before the fit
+  int dropped_edge = 0;
+  int dropped_mount = 0;
+  int mount_holes = 0;
+};
+
+struct BomServo {
+  std::string joint, parent, child;
+  int servo_id = 0;
+};
+
+struct BillOfMaterials {
+  std::string project;
+  std::vector<BomPart> parts;
+  std::vector<BomLink> links;
+  std::vector<BomServo> servos;
+  double printed_volume_mm3() const;  // sum over printed parts of count * volume
+};
+
+std::string bom_json(const BillOfMaterials& bom);
+std::string bom_markdown(const BillOfMaterials& bom);
+
+}  // namespace squama::fab

@@ -1,0 +1,19 @@
+// Fabrication constants for chassis plates and scale plugs (metres; nominal
+// values for FDM printing with a 0.4 mm nozzle, M2 screws, LX-16A servos).
+#pragma once
+
+namespace squama::fab {
+
+struct ChassisParams {
+  double plate_thickness = 3e-3;     // also the height of a scale's plug
+  double slot_clearance = 0.2e-3;    // per side, between scale plug and slot wall
+  double slot_web = 2e-3;            // material left between neighbouring slots
+  double edge_margin = 2e-3;         // material left between a slot and the plate edge
+  double mount_hole_diameter = 2.4e-3;  // M2 clearance
+  double mount_hole_spacing = 8e-3;  // the two holes of a mount, across the link (y)
+  double mount_inset = 6e-3;         // a mount's centre stays this far inside the plate edge
+  double mount_keepout = 7e-3;       // no slot comes closer than this to a mount centre
+  int hole_segments = 24;            // facets of a round hole
+};
+
+}  // namespace squama::fab

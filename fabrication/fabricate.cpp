@@ -1,0 +1,177 @@
+#include "fabrication/fabricate.h"
+
+#include <unistd.h>
+
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "engine/io/data_dir.h"
+#include "engine/util/angles.h"
+#include "engine/util/atomic_file.h"
+#include "engine/util/check.h"
+#include "engine/util/user_error.h"
+#include "fabrication/assembly.h"
+#include "fabrication/chassis_mesh.h"
+#include "fabrication/mesh_io.h"
+#include "fabrication/mesh_validity.h"
+#include "fabrication/source_meshes.h"
+
+namespace squama::fab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string file_stem(const std::string& name) {
+  std::string s = name;
+  for (char& c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
+  return s;
+}
+
+// A shipped part mesh (millimetres on disk) in metres, validated.
+TriMesh load_part_mesh(const fs::path& file, const std::string& source, const std::string& field) {
+  if (!fs::exists(file)) throw_user_error(source, 0, field, "mesh file " + file.string() + " does not exist");
+  std::vector<NamedMesh> meshes = read_mesh_file(file);
+  if (meshes.size() != 1)
+    throw_user_error(source, 0, field, file.string() + " must hold exactly one mesh");
+  TriMesh m = scaled(meshes.front().mesh, 1e-3);
+  const SolidCheck c = check_solid(m);
+  if (!c.ok()) throw_user_error(source, 0, field, file.string() + " is not a printable solid: " + c.problems());
+  return m;
+}
+
+TriMesh load_scale_mesh(const ScaleType& scale, const ChassisParams& params) {
+  if (scale.mesh.empty())
+    throw_user_error(scale.source_file, 0, "mesh", "not set; fabrication needs the scale's printable mesh");
+  TriMesh m = load_part_mesh(data_dir() / scale.mesh, scale.source_file, "mesh");
+  const Box3 b = bounding_box(m);
+  const double tol = params.slot_clearance;
+  if (b.max[0] - b.min[0] > scale.footprint_length_mm * 1e-3 + tol ||
+      b.max[1] - b.min[1] > scale.footprint_width_mm * 1e-3 + tol)
+    throw_user_error(scale.source_file, 0, "mesh",
+                     fmt::format("{} is {:.1f} x {:.1f} mm, larger than footprint_mm [{}, {}]", scale.mesh,
+                                 (b.max[0] - b.min[0]) * 1e3, (b.max[1] - b.min[1]) * 1e3,
+                                 scale.footprint_length_mm, scale.footprint_width_mm));
+  return m;
+}
+
+BomPart part_entry(const std::string& name, const std::string& kind, const std::string& file,
+                   int count, const TriMesh& mm) {
+  return {name, kind, file, count, projected_top_area(mm), signed_volume(mm),
+          static_cast<int>(mm.triangles.size())};
+}
+
+}  // namespace
+
+FabricationResult fabricate(const Project& project, const ScaleLibrary& scales,
+                            const std::vector<double>& orientation, const ChassisParams& params) {
+  const Clock::time_point t_all = Clock::now();
+  SQUAMA_ASSERT(orientation.size() == project.links.size(), "one orientation per link");
+  FabricationResult r;
+  r.bom.project = project.name;
+  std::map<std::string, TriMesh> scale_mesh;  // by scale id, metres
+  std::vector<TriMesh> chassis_m, link_scale;
+  std::set<std::string> stems;
+  for (size_t i = 0; i < project.links.size(); ++i) {
+    const Clock::time_point t0 = Clock::now();
+    const Link& link = project.links[i];
+    const ScaleType& scale = scales.at(link.scale);
+    if (!scale_mesh.count(scale.id)) scale_mesh[scale.id] = load_scale_mesh(scale, params);
+    const ChassisLayout lay = layout_chassis(project, static_cast<int>(i), orientation[i], scale, params);
+    const TriMesh plate = chassis_plate_mesh(lay, params);
+    const TriMesh mm = to_file_millimetres(plate);
+    require_solid(mm, "chassis of link '" + link.name + "'");
+    const std::string stem = file_stem(link.name) + "_chassis";
+    if (!stems.insert(stem).second)
+      throw_user_error(project.source_file, link.line, "link '" + link.name + "'",
+                       "its file name " + stem + ".stl collides with another link's");
+    const std::string file = "stl/" + stem + ".stl";
+    r.files.emplace_back(file, stl_binary_bytes({stem, mm}));
+    r.bom.parts.push_back(part_entry(stem, "chassis", file, 1, mm));
+    int holes = 0;
+    for (const Mount& m : lay.mounts) holes += static_cast<int>(m.holes.size());
+    r.bom.links.push_back({link.name, scale.id, std::round(rad_to_deg(lay.orientation) * 1e6) / 1e6,
+                           static_cast<int>(lay.slots.size()), lay.grid_slots, lay.dropped_edge,
+                           lay.dropped_mount, holes});
+    r.layouts.push_back(lay);
+    r.chassis_mm.push_back(mm);
+    chassis_m.push_back(plate);
+    link_scale.push_back(scale_mesh[scale.id]);
+    r.timing.push_back({link.name, seconds_since(t0)});
+  }
+  for (const auto& [id, mesh] : scale_mesh) {
+    int count = 0;
+    for (size_t i = 0; i < project.links.size(); ++i)
+      if (project.links[i].scale == id) count += static_cast<int>(r.layouts[i].slots.size());
+    const TriMesh mm = to_file_millimetres(mesh);
+    require_solid(mm, "scale part '" + id + "'");
+    const std::string file = "stl/" + file_stem(id) + ".stl";
+    if (!stems.insert(file_stem(id)).second)
+      throw_user_error(scales.at(id).source_file, 0, "id", "file name " + file + " collides with a chassis file");
+    r.files.emplace_back(file, stl_binary_bytes({id, mm}));
+    r.bom.parts.push_back(part_entry(id, "scale", file, count, mm));
+  }
+  const TriMesh servo = load_part_mesh(data_dir() / "meshes" / "servo_lx16a.stl", "meshes/servo_lx16a.stl", "mesh");
+  if (!project.joints.empty()) {
+    BomPart part = part_entry("LX-16A servo", "servo", "", static_cast<int>(project.joints.size()),
+                              to_file_millimetres(servo));
+    part.printed_area_mm2 = 0.0;  // bought, not printed; volume is its envelope's
+    r.bom.parts.push_back(part);
+  }
+  for (const Joint& j : project.joints)
+    r.bom.servos.push_back({j.name, project.links[j.parent].name, project.links[j.child].name, j.servo_id});
+
+  const std::vector<NamedMesh> assembly =
+      assembly_meshes({&project, &r.layouts, &chassis_m, &link_scale, &servo});
+  for (const NamedMesh& m : assembly) require_solid(m.mesh, "assembly part '" + m.name + "'");
+  r.files.emplace_back("assembly.3mf", three_mf_bytes(assembly));
+  r.files.emplace_back("bom.json", bom_json(r.bom));
+  r.files.emplace_back("bom.md", bom_markdown(r.bom));
+  r.total_seconds = seconds_since(t_all);
+  return r;
+}
+
+void write_fabrication(const FabricationResult& result, const fs::path& out) {
+  std::error_code ec;
+  const bool fresh = !fs::exists(out, ec) || (fs::is_directory(out, ec) && fs::is_empty(out, ec));
+  if (!fresh) {
+    if (!fs::is_directory(out, ec)) throw UserError(out.string() + ": exists and is not a directory");
+    for (const auto& [rel, bytes] : result.files) write_file_atomic(out / rel, bytes);
+    return;
+  }
+  fs::path stage = out;
+  stage += ".staging-" + std::to_string(::getpid());
+  fs::remove_all(stage, ec);
+  for (const auto& [rel, bytes] : result.files) write_file_atomic(stage / rel, bytes);
+  fs::remove(out, ec);  // an empty directory, if any
+  fs::rename(stage, out, ec);
+  if (ec) {
+    fs::remove_all(stage);
+    throw UserError(out.string() + ": cannot create output directory: " + ec.message());
+  }
+}
+
+std::vector<std::string> write_source_meshes(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const SourceMesh& s : source_meshes()) {
+    const TriMesh mm = to_file_millimetres(s.mesh);
+    require_solid(mm, "source mesh " + s.file);
+    write_file_atomic(dir / s.file, stl_binary_bytes({s.file, mm}));
+    names.push_back(s.file);
+  }
+  return names;
+}
+
+}  // namespace squama::fab

@@ -1,0 +1,54 @@
+#include "fabrication/polygon_triangulation.h"
+
+#include "engine/util/check.h"
+
+namespace squama::fab {
+
+namespace {
+
+// Strictly inside triangle abc (counter-clockwise), boundary excluded.
+bool strictly_inside(Vec2 p, Vec2 a, Vec2 b, Vec2 c) {
+  return cross(b - a, p - a) > 0 && cross(c - b, p - b) > 0 && cross(a - c, p - c) > 0;
+}
+
+}  // namespace
+
+double twice_signed_area(const std::vector<Vec2>& outline) {
+  double s = 0;
+  for (size_t i = 0; i < outline.size(); ++i) s += cross(outline[i], outline[(i + 1) % outline.size()]);
+  return s;
+}
+
+std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<Vec2>& outline) {
+  SQUAMA_ASSERT(outline.size() >= 3, "polygon needs at least 3 vertices");
+  SQUAMA_ASSERT(twice_signed_area(outline) > 0, "polygon must be counter-clockwise");
+  std::vector<int> left(outline.size());
+  for (size_t i = 0; i < left.size(); ++i) left[i] = static_cast<int>(i);
+  std::vector<std::array<int, 3>> out;
+  while (left.size() > 3) {
+    const size_t n = left.size();
+    bool clipped = false;
+    for (size_t i = 0; i < n && !clipped; ++i) {
+      const int ia = left[(i + n - 1) % n], ib = left[i], ic = left[(i + 1) % n];
+      const Vec2 a = outline[ia], b = outline[ib], c = outline[ic];
+      if (cross(b - a, c - b) <= 0) continue;  // reflex or collinear corner
+      bool empty = true;
+      for (int j : left) {
+        if (j == ia || j == ib || j == ic) continue;
+        if (strictly_inside(outline[j], a, b, c)) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      out.push_back({ia, ib, ic});
+      left.erase(left.begin() + static_cast<long>(i));
+      clipped = true;
+    }
+    SQUAMA_ASSERT(clipped, "polygon is not simple: no ear to clip");
+  }
+  out.push_back({left[0], left[1], left[2]});
+  return out;
+}
+
+}  // namespace squama::fab

@@ -1,0 +1,59 @@
+#include "fabrication/chassis_mesh.h"
+
+#include <catch2/catch.hpp>
+
+#include "engine/io/project_reader.h"
+#include "engine/util/angles.h"
+#include "fabrication/mesh_measure.h"
+#include "fabrication/mesh_validity.h"
+#include "test_paths.h"
+
+using namespace squama;
+using namespace squama::fab;
+
+namespace {
+
+ScaleLibrary library() { return ScaleLibrary::load(test::source_dir() / "scales"); }
+
+}  // namespace
+
+TEST_CASE("chassis mesh: plates of five_link_fab are valid solids whose slot walls point along d_i") {
+  const ScaleLibrary scales = library();
+  const Project p = read_project(test::project_path("five_link_fab.toml").string(), scales);
+  const ChassisParams c;
+  for (size_t i = 0; i < p.links.size(); ++i) {
+    const ChassisLayout lay = layout_chassis(p, static_cast<int>(i), p.design.orientation[i],
+                                             scales.at(p.links[i].scale), c);
+    const TriMesh mm = to_file_millimetres(chassis_plate_mesh(lay, c));
+    INFO("link " << p.links[i].name);
+    const SolidCheck check = check_solid(mm);
+    CHECK(check.problems() == "");
+    REQUIRE(check.ok());
+
+    // Through holes counted from the mesh's topology: one per slot, two per mount.
+    CHECK(test::through_holes(mm) == static_cast<int>(lay.slots.size() + 2 * lay.mounts.size()));
+
+    // The walls inside the plate run along the design orientation (square slots: modulo 90 deg).
+    const double measured = test::inner_wall_direction_deg(mm, lay.length * 1e3, lay.width * 1e3);
+    CHECK(test::angle_difference_deg(measured, rad_to_deg(p.design.orientation[i]), 90.0) < 0.5);
+
+    // Volume: plate minus slot prisms minus hole prisms (24-gons).
+    const double hole_area = 0.5 * c.hole_segments * std::pow(c.mount_hole_diameter / 2, 2) *
+                             std::sin(2 * kPi / c.hole_segments);
+    const double expected = (lay.length * lay.width - lay.slots.size() * lay.slot_length * lay.slot_width -
+                             2.0 * lay.mounts.size() * hole_area) * lay.thickness * 1e9;
+    CHECK(check.volume == Approx(expected).epsilon(1e-5));
+  }
+}
+
+TEST_CASE("chassis mesh: a mounted scale keeps its principal axis along the slot's") {
+  TriMesh arrow;  // a tetrahedron whose tip points along +x
+  arrow.vertices = {{1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
+  arrow.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  const Slot slot{{0.01, 0.02}, deg_to_rad(30)};
+  const TriMesh m = mounted_scale(arrow, slot, 0.003);
+  CHECK(m.vertices[0][0] - 0.01 == Approx(std::cos(deg_to_rad(30))));
+  CHECK(m.vertices[0][1] - 0.02 == Approx(std::sin(deg_to_rad(30))));
+  CHECK(m.vertices[3][2] == Approx(0.003 - 1.0));  // the body hangs below the plate
+  CHECK(signed_volume(m) == Approx(signed_volume(arrow)));  // a rotation, not a mirror
+}
