@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   squama::app::add_scales_command(app);
   squama::app::add_simulate_command(app);
   squama::app::add_bench_command(app);
+  squama::app::add_fabricate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
