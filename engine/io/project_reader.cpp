@@ -119,6 +119,13 @@ void read_joints(TomlTable& root, Project& p) {
     if (!servo_ids.insert(sid).second)
       t.fail("servo_id", fmt::format("servo id {} is used by another joint; bus ids must be unique", sid));
     j.servo_id = static_cast<int>(sid);
+    long long dir = t.integer_or("servo_direction", 1);
+    if (dir != 1 && dir != -1) t.fail("servo_direction", fmt::format("must be 1 or -1 (got {})", dir));
+    j.servo_direction = static_cast<int>(dir);
+    long long off = t.integer_or("servo_offset", 0);
+    if (off < -500 || off > 500)
+      t.fail("servo_offset", fmt::format("must be in -500..500 servo units of 0.24 deg (got {})", off));
+    j.servo_offset = static_cast<int>(off);
     j.kp = t.non_negative_or("kp", j.kp);
     j.ki = t.non_negative_or("ki", j.ki);
     j.kd = t.non_negative_or("kd", j.kd);

@@ -32,6 +32,8 @@ struct Joint {
   double lower = -2.0944;   // rad, joint limits (LX-16A: +-120 deg)
   double upper = 2.0944;
   int servo_id = 1;      // bus id 0..253
+  int servo_direction = 1;  // +1: positive joint angle = increasing servo position
+  int servo_offset = 0;     // servo position units (0.24 deg) added to centre 500
   double kp = 5.0;       // N*m/rad
   double ki = 0.0;       // N*m/(rad*s)
   double kd = 0.02;      // N*m*s/rad

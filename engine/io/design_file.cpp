@@ -1,0 +1,50 @@
+#include "engine/io/design_file.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "engine/io/did_you_mean.h"
+#include "engine/util/angles.h"
+#include "engine/util/atomic_file.h"
+#include "engine/util/user_error.h"
+
+namespace squama {
+
+std::vector<double> read_design_file(const std::string& file, const Project& project) {
+  const std::string text = read_file(file);
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    size_t end = std::min<size_t>(e.byte, text.size());
+    int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + long(end), '\n'));
+    throw_user_error(file, line, "", fmt::format("not valid JSON ({})", e.what()));
+  }
+  const std::string key = "orientation_deg";
+  if (!doc.is_object() || !doc.contains(key))
+    throw_user_error(file, 0, key,
+                     "missing; a design file is {\"orientation_deg\": [...]} with one angle per link");
+  const nlohmann::json& arr = doc[key];
+  if (!arr.is_array()) throw_user_error(file, 0, key, "must be an array of numbers (degrees)");
+  std::vector<std::string> names;
+  for (const Link& l : project.links) names.push_back(l.name);
+  if (arr.size() != project.links.size())
+    throw_user_error(file, 0, key,
+                     fmt::format("has {} values but project '{}' has {} links ({}); give one "
+                                 "orientation per link, in link order",
+                                 arr.size(), project.name, project.links.size(), quoted_list(names)));
+  std::vector<double> out;
+  for (size_t i = 0; i < arr.size(); ++i) {
+    std::string field = fmt::format("{}[{}] (link '{}')", key, i, names[i]);
+    if (!arr[i].is_number()) throw_user_error(file, 0, field, fmt::format("must be a number (got {})", arr[i].dump()));
+    double v = arr[i].get<double>();
+    if (!std::isfinite(v)) throw_user_error(file, 0, field, "must be finite");
+    out.push_back(wrap_two_pi(deg_to_rad(v)));
+  }
+  return out;
+}
+
+}  // namespace squama

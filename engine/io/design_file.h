@@ -1,0 +1,18 @@
+// A design file: the scale orientation of every link, as JSON
+//   {"orientation_deg": [d_0, d_1, ...]}   one finite number per link, in link order.
+// Other keys (e.g. an optimizer's "objective" or "iteration") are allowed and ignored.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/model/project.h"
+
+namespace squama {
+
+// Orientations [rad] wrapped to [0, 2pi), one per link of `project`. Throws
+// UserError naming the file (and line for JSON syntax errors) when the file is
+// missing, not JSON, lacks orientation_deg, has the wrong count or a non-finite value.
+std::vector<double> read_design_file(const std::string& file, const Project& project);
+
+}  // namespace squama
