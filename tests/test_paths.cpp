@@ -22,7 +22,11 @@ fs::path temp_dir(const std::string& name) {
 }
 
 CommandResult run_squama(const std::string& args) {
-  std::string cmd = "'" + squama_binary().string() + "' " + args + " 2>&1";
+  return run_command("'" + squama_binary().string() + "' " + args);
+}
+
+CommandResult run_command(const std::string& command) {
+  std::string cmd = command + " 2>&1";
   CommandResult r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) return r;

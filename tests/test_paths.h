@@ -17,6 +17,8 @@ struct CommandResult {
   int exit_code = -1;
   std::string output;  // stdout and stderr, interleaved
 };
+// Runs a shell command line (quoted by the caller), capturing stdout and stderr.
+CommandResult run_command(const std::string& command);
 // Runs the built `squama` with the given arguments (shell-quoted by the caller).
 CommandResult run_squama(const std::string& args);
 
