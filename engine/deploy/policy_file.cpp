@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "engine/io/json_file.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
 
@@ -45,14 +45,7 @@ struct Reader {
 PolicyFile read_policy_file(const std::string& file, int obs_size, int action_size) {
   PolicyFile out;
   out.content = read_file(file);
-  json doc;
-  try {
-    doc = json::parse(out.content);
-  } catch (const json::parse_error& e) {
-    size_t end = std::min<size_t>(e.byte, out.content.size());
-    int line = 1 + int(std::count(out.content.begin(), out.content.begin() + long(end), '\n'));
-    throw_user_error(file, line, "", fmt::format("not valid JSON ({})", e.what()));
-  }
+  json doc = parse_json_text(file, out.content);
   Reader r{file};
   const json& format = r.member(doc, "format", "");
   if (format != "squama-policy-1")

@@ -2,11 +2,11 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "engine/io/did_you_mean.h"
+#include "engine/io/json_file.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
@@ -15,14 +15,7 @@ namespace squama {
 
 std::vector<double> read_design_file(const std::string& file, const Project& project) {
   const std::string text = read_file(file);
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    size_t end = std::min<size_t>(e.byte, text.size());
-    int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + long(end), '\n'));
-    throw_user_error(file, line, "", fmt::format("not valid JSON ({})", e.what()));
-  }
+  nlohmann::json doc = parse_json_text(file, text);
   const std::string key = "orientation_deg";
   if (!doc.is_object() || !doc.contains(key))
     throw_user_error(file, 0, key,
