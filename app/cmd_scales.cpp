@@ -1,4 +1,5 @@
-// `squama scales`: list the scale library with raw and effective profiles.
+// `squama scales`: list the scale library with raw and effective profiles;
+// `squama scales import` is in cmd_scales_import.cpp.
 #include <cstdio>
 
 #include "app/commands.h"
@@ -17,7 +18,10 @@ void add_scales_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("scales", "List scale types with raw and effective friction profiles");
   cmd->add_option("--scales", opt->scales_dir, "Scale library directory (default: shipped scales/)");
   cmd->add_flag("--json", opt->json, "Print JSON instead of a table");
-  cmd->callback([opt] {
+  add_scales_import_command(*cmd);
+  cmd->require_subcommand(0, 1);
+  cmd->callback([opt, cmd] {
+    if (cmd->got_subcommand("import")) return;
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
     if (opt->json)
       std::printf("%s\n", scale_library_json(scales).dump(2).c_str());

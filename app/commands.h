@@ -10,5 +10,6 @@ namespace squama::app {
 void add_check_command(CLI::App& app);
 void add_scales_command(CLI::App& app);
 void add_deploy_command(CLI::App& app);
+void add_scales_import_command(CLI::App& scales);  // under `scales`
 
 }  // namespace squama::app
