@@ -52,7 +52,7 @@ TEST_CASE("deploy cli: errors exit 2 and leave an existing bundle untouched") {
     CHECK(e.path().filename() == "bundle");  // no staging leftovers
 }
 
-TEST_CASE("deploy cli: a non-bundle directory is not replaced; --policy makes a closed-loop bundle") {
+TEST_CASE("deploy cli: a non-bundle directory is not replaced and a policy makes a closed-loop bundle") {
   fs::path dir = squama::test::temp_dir("deploy_cli_other");
   squama::write_file_atomic(dir / "notes.txt", "mine");
   auto r = run_squama("deploy " + snake() + " --out " + q(dir));

@@ -36,7 +36,7 @@ TEST_CASE("gait schedule: a 2 Hz square wave at 50 Hz is 25 frames of 20 ms that
   CHECK(s.target[0][0] == Approx(deg_to_rad(90)).margin(1e-12));
 }
 
-TEST_CASE("gait schedule: waves at 1 and 2 Hz share a 1 s period; limits clip the targets") {
+TEST_CASE("gait schedule: waves at 1 and 2 Hz share a 1 s period and limits clip the targets") {
   Project p = load(test::data_path("deploy/calibrated_snake.toml").string());
   auto servos = servo_map(p);
   GaitSchedule s = make_gait_schedule(p, servos, 50.0);

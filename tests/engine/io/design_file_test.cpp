@@ -22,7 +22,7 @@ std::string write(const std::string& name, const std::string& text) {
 }
 }  // namespace
 
-TEST_CASE("design file: orientations are read in degrees, wrapped to [0, 360), extra keys ignored") {
+TEST_CASE("design file: orientations are read in degrees, wrapped to 0..360 deg, extra keys ignored") {
   auto d = read_design_file(write("ok.json", R"({"orientation_deg": [90, -90, 450], "objective": 1.5})"),
                             rearward());
   REQUIRE(d.size() == 3);
