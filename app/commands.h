@@ -12,5 +12,7 @@ void add_scales_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_fabricate_command(CLI::App& app);
+void add_deploy_command(CLI::App& app);
+void add_scales_import_command(CLI::App& scales);  // under `scales`
 
 }  // namespace squama::app

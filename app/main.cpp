@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   squama::app::add_simulate_command(app);
   squama::app::add_bench_command(app);
   squama::app::add_fabricate_command(app);
+  squama::app::add_deploy_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

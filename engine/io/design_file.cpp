@@ -5,49 +5,52 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "engine/io/did_you_mean.h"
+#include "engine/io/json_file.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
 
 namespace squama {
 
-std::vector<double> read_design_file(const std::string& file, const Project& p) {
-  std::string text = read_file(file);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw UserError(fmt::format("{}: invalid JSON at byte {}: {}", file, e.byte, e.what()));
-  }
-  if (!j.is_object() || !j.contains("orientation_deg"))
-    throw UserError(fmt::format("{}: orientation_deg: missing; a design file is "
-                                "{{\"orientation_deg\": [one angle per link]}}",
-                                file));
-  const nlohmann::json& o = j["orientation_deg"];
-  if (!o.is_array())
-    throw UserError(fmt::format("{}: orientation_deg: expected an array of numbers", file));
-  if (o.size() != p.links.size())
-    throw UserError(fmt::format("{}: orientation_deg: has {} values but project '{}' has {} links",
-                                file, o.size(), p.name, p.links.size()));
+std::vector<double> read_design_file(const std::string& file, const Project& project) {
+  const std::string text = read_file(file);
+  nlohmann::json doc = parse_json_text(file, text);
+  const std::string key = "orientation_deg";
+  if (!doc.is_object() || !doc.contains(key))
+    throw_user_error(file, 0, key,
+                     "missing; a design file is {\"orientation_deg\": [...]} with one angle per link");
+  const nlohmann::json& arr = doc[key];
+  if (!arr.is_array()) throw_user_error(file, 0, key, "must be an array of numbers (degrees)");
+  std::vector<std::string> names;
+  for (const Link& l : project.links) names.push_back(l.name);
+  if (arr.size() != project.links.size())
+    throw_user_error(file, 0, key,
+                     fmt::format("has {} values but project '{}' has {} links ({}); give one "
+                                 "orientation per link, in link order",
+                                 arr.size(), project.name, project.links.size(), quoted_list(names)));
   std::vector<double> out;
-  for (size_t i = 0; i < o.size(); ++i) {
-    if (!o[i].is_number() || !std::isfinite(o[i].get<double>()))
-      throw UserError(fmt::format("{}: orientation_deg[{}]: expected a finite number (link '{}')",
-                                  file, i, p.links[i].name));
-    out.push_back(wrap_two_pi(deg_to_rad(o[i].get<double>())));
+  for (size_t i = 0; i < arr.size(); ++i) {
+    std::string field = fmt::format("{}[{}] (link '{}')", key, i, names[i]);
+    if (!arr[i].is_number()) throw_user_error(file, 0, field, fmt::format("must be a number (got {})", arr[i].dump()));
+    double v = arr[i].get<double>();
+    if (!std::isfinite(v)) throw_user_error(file, 0, field, "must be finite");
+    out.push_back(wrap_two_pi(deg_to_rad(v)));
   }
   return out;
 }
 
-void apply_design_file(const std::string& file, Project& p) { p.design.orientation = read_design_file(file, p); }
+void apply_design_file(const std::string& file, Project& project) {
+  project.design.orientation = read_design_file(file, project);
+}
 
-std::string design_file_json(const Project& p, const std::vector<double>& orientation) {
+std::string design_file_json(const Project& project, const std::vector<double>& orientation) {
   nlohmann::json j;
   std::vector<double> deg;
   for (double d : orientation) deg.push_back(rad_to_deg(d));
   j["orientation_deg"] = deg;
   std::vector<std::string> names;
-  for (const Link& l : p.links) names.push_back(l.name);
+  for (const Link& l : project.links) names.push_back(l.name);
   j["links"] = names;
   return j.dump(2) + "\n";
 }

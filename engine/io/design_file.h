@@ -1,6 +1,6 @@
-// Design files: JSON {"orientation_deg": [d_1, ..., d_k]}, one orientation per
-// link in link order (what `squama simulate --design` reads and the design
-// methods write).
+// A design file: the scale orientation of every link, as JSON
+//   {"orientation_deg": [d_0, d_1, ...]}   one finite number per link, in link order.
+// Other keys (e.g. an optimizer's "objective" or "iteration") are allowed and ignored.
 #pragma once
 
 #include <string>
@@ -10,14 +10,15 @@
 
 namespace squama {
 
-// Orientations [rad, wrapped to [0, 2pi)] from a design file, checked against
-// the project's link count. Throws UserError naming the file and field.
+// Orientations [rad] wrapped to [0, 2pi), one per link of `project`. Throws
+// UserError naming the file (and line for JSON syntax errors) when the file is
+// missing, not JSON, lacks orientation_deg, has the wrong count or a non-finite value.
 std::vector<double> read_design_file(const std::string& file, const Project& project);
 
 // Replaces project.design.orientation with the file's.
 void apply_design_file(const std::string& file, Project& project);
 
-// {"orientation_deg": [...], "links": [...]} for a design (radians in).
+// The design file text for `orientation` [rad], with the link names alongside.
 std::string design_file_json(const Project& project, const std::vector<double>& orientation);
 
 }  // namespace squama
