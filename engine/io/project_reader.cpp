@@ -9,6 +9,7 @@
 #include "engine/io/toml_table.h"
 #include "engine/model/topology.h"
 #include "engine/util/angles.h"
+#include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
 
 namespace squama {
@@ -306,7 +307,12 @@ void read_optimizer(TomlTable& root, Project& p) {
 }  // namespace
 
 Project read_project(const std::string& file, const ScaleLibrary& scales) {
-  toml::table doc = parse_toml_file(file);
+  return read_project_text(read_file(file), file, scales);
+}
+
+Project read_project_text(const std::string& text, const std::string& file,
+                          const ScaleLibrary& scales) {
+  toml::table doc = parse_toml_text(text, file);
   TomlTable root(doc, file, "");
   Project p;
   p.source_file = file;

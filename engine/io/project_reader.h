@@ -12,4 +12,9 @@ namespace squama {
 
 Project read_project(const std::string& file, const ScaleLibrary& scales);
 
+// The same validation on TOML text (e.g. an edited project, before saving);
+// `file` names it in messages and becomes Project::source_file.
+Project read_project_text(const std::string& text, const std::string& file,
+                          const ScaleLibrary& scales);
+
 }  // namespace squama

@@ -242,8 +242,9 @@ void TomlTable::finish(const std::vector<std::string>& extra_known) const {
   }
 }
 
-toml::table parse_toml_file(const std::string& file) {
-  std::string text = read_file(file);
+toml::table parse_toml_file(const std::string& file) { return parse_toml_text(read_file(file), file); }
+
+toml::table parse_toml_text(const std::string& text, const std::string& file) {
   try {
     return toml::parse(text, file);
   } catch (const toml::parse_error& e) {

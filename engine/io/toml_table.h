@@ -67,5 +67,7 @@ class TomlTable {
 
 // Parses a TOML file; syntax errors and missing files become UserError with file:line.
 toml::table parse_toml_file(const std::string& file);
+// Parses TOML text; `file` names it in messages.
+toml::table parse_toml_text(const std::string& text, const std::string& file);
 
 }  // namespace squama

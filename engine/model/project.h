@@ -20,6 +20,8 @@ struct Link {
   std::string scale;    // scale type id
   bool standalone = false;  // may be connected to nothing (its own body)
   int line = 0;
+
+  bool operator==(const Link&) const = default;
 };
 
 struct Joint {
@@ -38,6 +40,8 @@ struct Joint {
   double torque_limit = 1.67;  // N*m (LX-16A stall ~17 kg*cm)
   double max_speed = 5.24;     // rad/s (LX-16A ~0.2 s / 60 deg)
   int line = 0;
+
+  bool operator==(const Joint&) const = default;
 };
 
 enum class SimMode { planar, contact };
@@ -51,6 +55,8 @@ struct SimulationSettings {
   double friction_eps = 0.01;   // m/s, speed regularization
   double friction_temperature = 0.0;  // smoothed support temperature (0 = exact)
   double max_speed = 50.0;      // m/s, divergence guard
+
+  bool operator==(const SimulationSettings&) const = default;
 };
 
 // Pose and rigid-body velocity of one body, given for one of its links.
@@ -62,16 +68,22 @@ struct BodyInitial {
   Vec2 velocity;                // m/s, of the named link's centre
   double angular_velocity = 0.0;  // rad/s, whole body
   int line = 0;
+
+  bool operator==(const BodyInitial&) const = default;
 };
 
 struct InitialState {
   BodyInitial all;                  // applies to every body without its own entry
   std::vector<BodyInitial> bodies;  // per-body overrides
+
+  bool operator==(const InitialState&) const = default;
 };
 
 struct Design {
   std::vector<double> orientation;  // rad, one per link, in [0, 2pi)
   std::vector<bool> frozen;         // one per link
+
+  bool operator==(const Design&) const = default;
 };
 
 enum class Wave { square, sine };
@@ -83,6 +95,8 @@ struct GaitWave {
   double frequency = 2.0;  // Hz
   double phase = 0.0;      // rad
   double offset = 0.0;     // rad, added to the joint's rest angle
+
+  bool operator==(const GaitWave&) const = default;
 };
 
 enum class TaskType { none, open_loop, point_navigation };
@@ -99,6 +113,8 @@ struct Task {
   double arrival_radius = 0.05;  // m
   double episode_seconds = 30.0;
   double arrival_bonus = 1.0;
+
+  bool operator==(const Task&) const = default;
 };
 
 struct TrustRegionSettings {
@@ -108,6 +124,8 @@ struct TrustRegionSettings {
   int success_tolerance = 3;
   int failure_tolerance = 0;  // 0 = max(4, number of free links)
   int candidates = 1000;
+
+  bool operator==(const TrustRegionSettings&) const = default;
 };
 
 struct OptimizerSettings {
@@ -120,6 +138,8 @@ struct OptimizerSettings {
   std::string external_command;
   std::string nlopt_algorithm = "LN_COBYLA";
   TrustRegionSettings trust_region;
+
+  bool operator==(const OptimizerSettings&) const = default;
 };
 
 struct Project {
@@ -139,6 +159,9 @@ struct Project {
   int joint_index(const std::string& name) const;
   double total_length() const;
   double total_mass() const;
+
+  // Field-wise; includes source lines and file (clear them to compare content).
+  bool operator==(const Project&) const = default;
 };
 
 }  // namespace squama

@@ -1,0 +1,184 @@
+#include "engine/io/project_writer.h"
+
+#include <fmt/format.h>
+
+#include "engine/io/toml_format.h"
+#include "engine/util/angles.h"
+#include "engine/util/atomic_file.h"
+
+namespace squama {
+
+namespace {
+
+double to_rad(double deg) { return deg_to_rad(deg); }
+double to_wrapped_rad(double deg) { return wrap_two_pi(deg_to_rad(deg)); }
+std::string deg(double rad) { return toml_number(exact_degrees(rad, to_rad)); }
+
+// Appends `key = value` lines.
+struct Out {
+  std::string text;
+  void section(const std::string& header) { text += "\n" + header + "\n"; }
+  void kv(const std::string& key, const std::string& value) { text += key + " = " + value + "\n"; }
+  void num(const std::string& key, double v) { kv(key, toml_number(v)); }
+  void integer(const std::string& key, long long v) { kv(key, fmt::format("{}", v)); }
+  void str(const std::string& key, const std::string& v) { kv(key, toml_string(v)); }
+  void boolean(const std::string& key, bool v) { kv(key, v ? "true" : "false"); }
+};
+
+const char* wave_name(Wave w) { return w == Wave::square ? "square" : "sine"; }
+
+const char* objective_name(Objective o) {
+  switch (o) {
+    case Objective::forward_distance: return "forward_distance";
+    case Objective::turning: return "turning";
+    case Objective::displacement: return "displacement";
+  }
+  return "forward_distance";
+}
+
+const char* task_name(TaskType t) {
+  switch (t) {
+    case TaskType::none: return "none";
+    case TaskType::open_loop: return "open_loop";
+    case TaskType::point_navigation: return "point_navigation";
+  }
+  return "none";
+}
+
+void write_body_initial(Out& o, const BodyInitial& b) {
+  o.kv("position", toml_vec2(b.position));
+  o.kv("heading_deg", deg(b.heading));
+  o.kv("velocity", toml_vec2(b.velocity));
+  o.kv("angular_velocity_deg", deg(b.angular_velocity));
+}
+
+void write_robot(Out& o, const Project& p) {
+  for (const Link& l : p.links) {
+    o.section("[[link]]");
+    o.str("name", l.name);
+    o.num("length", l.length);
+    o.num("width", l.width);
+    o.num("height", l.height);
+    o.num("mass", l.mass);
+    o.str("scale", l.scale);
+    if (l.standalone) o.boolean("standalone", true);
+  }
+  auto link_name = [&](int i) {
+    return i >= 0 && i < static_cast<int>(p.links.size()) ? p.links[i].name : std::string("?");
+  };
+  for (const Joint& j : p.joints) {
+    o.section("[[joint]]");
+    o.str("name", j.name);
+    o.str("parent", link_name(j.parent));
+    o.str("child", link_name(j.child));
+    o.kv("parent_anchor", toml_vec2(j.parent_anchor));
+    o.kv("child_anchor", toml_vec2(j.child_anchor));
+    o.kv("rest_angle_deg", deg(j.rest_angle));
+    o.kv("limits_deg", "[" + deg(j.lower) + ", " + deg(j.upper) + "]");
+    o.integer("servo_id", j.servo_id);
+    o.num("kp", j.kp);
+    o.num("ki", j.ki);
+    o.num("kd", j.kd);
+    o.num("torque_limit", j.torque_limit);
+    o.kv("max_speed_deg_per_s", deg(j.max_speed));
+  }
+}
+
+void write_settings(Out& o, const Project& p) {
+  const SimulationSettings& s = p.sim;
+  o.section("[simulation]");
+  o.str("mode", s.mode == SimMode::planar ? "planar" : "contact");
+  o.num("time_step", s.time_step);
+  o.num("control_rate", s.control_rate);
+  o.num("duration", s.duration);
+  o.num("gravity", s.gravity);
+  o.num("friction_eps", s.friction_eps);
+  o.num("friction_temperature", s.friction_temperature);
+  o.num("max_speed", s.max_speed);
+
+  o.section("[initial]");
+  write_body_initial(o, p.initial.all);
+  for (const BodyInitial& b : p.initial.bodies) {
+    o.section("[[initial.body]]");
+    o.str("link", b.link);
+    write_body_initial(o, b);
+  }
+
+  o.section("[design]");
+  std::vector<std::string> orientation, frozen;
+  for (double d : p.design.orientation)
+    orientation.push_back(toml_number(exact_degrees(d, to_wrapped_rad)));
+  std::string list = "[";
+  for (size_t i = 0; i < orientation.size(); ++i) list += (i ? ", " : "") + orientation[i];
+  o.kv("orientation_deg", list + "]");
+  for (size_t i = 0; i < p.design.frozen.size() && i < p.links.size(); ++i)
+    if (p.design.frozen[i]) frozen.push_back(p.links[i].name);
+  o.kv("frozen", toml_strings(frozen));
+}
+
+void write_task(Out& o, const Project& p) {
+  const Task& t = p.task;
+  o.section("[task]");
+  o.str("type", task_name(t.type));
+  if (t.type == TaskType::open_loop) {
+    o.str("objective", objective_name(t.objective));
+    o.kv("direction_deg", deg(t.direction));
+    for (const GaitWave& w : t.gait) {
+      o.section("[[task.gait]]");
+      bool known = w.joint >= 0 && w.joint < static_cast<int>(p.joints.size());
+      o.str("joint", known ? p.joints[w.joint].name : "?");
+      o.str("wave", wave_name(w.wave));
+      o.kv("amplitude_deg", deg(w.amplitude));
+      o.num("frequency", w.frequency);
+      o.kv("phase_deg", deg(w.phase));
+      o.kv("offset_deg", deg(w.offset));
+    }
+  } else if (t.type == TaskType::point_navigation) {
+    o.num("target_distance", t.target_distance);
+    o.num("arrival_radius", t.arrival_radius);
+    o.num("episode_seconds", t.episode_seconds);
+    o.num("arrival_bonus", t.arrival_bonus);
+  }
+}
+
+void write_optimizer(Out& o, const Project& p) {
+  const OptimizerSettings& s = p.optimizer;
+  o.section("[optimizer]");
+  o.str("method", s.method);
+  o.integer("seed", static_cast<long long>(s.seed));
+  o.integer("budget_control_steps", s.budget_control_steps);
+  o.integer("workers", s.workers);
+  o.integer("ppo_iterations_per_design", s.ppo_iterations_per_design);
+  o.integer("eval_episodes", s.eval_episodes);
+  o.str("external_command", s.external_command);
+  o.str("nlopt_algorithm", s.nlopt_algorithm);
+  const TrustRegionSettings& tr = s.trust_region;
+  o.section("[optimizer.trust_region]");
+  o.num("length_init", tr.length_init);
+  o.num("length_min", tr.length_min);
+  o.num("length_max", tr.length_max);
+  o.integer("success_tolerance", tr.success_tolerance);
+  o.integer("failure_tolerance", tr.failure_tolerance);
+  o.integer("candidates", tr.candidates);
+}
+
+}  // namespace
+
+std::string project_to_toml(const Project& p) {
+  Out o;
+  o.text = "# Written by squama " SQUAMA_VERSION " (comments of the original are not kept).\n";
+  o.section("[project]");
+  o.str("name", p.name);
+  o.str("description", p.description);
+  write_robot(o, p);
+  write_settings(o, p);
+  write_task(o, p);
+  write_optimizer(o, p);
+  return o.text;
+}
+
+void write_project(const Project& project, const std::filesystem::path& file) {
+  write_file_atomic(file, project_to_toml(project));
+}
+
+}  // namespace squama

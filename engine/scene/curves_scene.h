@@ -1,0 +1,35 @@
+// A line chart of CSV columns: y columns against an x column, with axes,
+// round ticks, grid, a legend and a title. Data is mapped into a plot box of
+// kPlotWidth x kPlotHeight chart units (origin at the lower left), so the
+// picture keeps its proportions whatever the data ranges are.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/io/csv_table.h"
+#include "engine/scene/scene.h"
+
+namespace squama::scene {
+
+inline constexpr double kPlotWidth = 1.6;
+inline constexpr double kPlotHeight = 1.0;
+
+struct ChartAxes {
+  double x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;  // data range shown (tick-rounded)
+  Vec2 to_chart(double x, double y) const {
+    return {kPlotWidth * (x - x_lo) / (x_hi - x_lo), kPlotHeight * (y - y_lo) / (y_hi - y_lo)};
+  }
+};
+
+// The axes curves_scene uses for these columns (NaN cells are skipped).
+ChartAxes chart_axes(const CsvTable& table, int x_column, const std::vector<int>& y_columns);
+
+// Every numeric column other than `x_column`.
+std::vector<int> numeric_columns_except(const CsvTable& table, int x_column);
+
+// Throws UserError when a column index is out of range or no y column is given.
+Scene curves_scene(const CsvTable& table, int x_column, const std::vector<int>& y_columns,
+                   const std::string& title = "");
+
+}  // namespace squama::scene

@@ -1,0 +1,67 @@
+#include "engine/scene/robot_scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/scene/palette.h"
+#include "engine/scene/ticks.h"
+#include "engine/util/check.h"
+
+namespace squama::scene {
+
+namespace {
+
+void add_grid(Scene& s, const Extent& e) {
+  double step = grid_spacing(std::max(e.max.x - e.min.x, e.max.y - e.min.y));
+  for (double x = std::ceil(e.min.x / step) * step; x <= e.max.x; x += step)
+    s.polylines.push_back({{{x, e.min.y}, {x, e.max.y}}, palette::grid, 1.0f});
+  for (double y = std::ceil(e.min.y / step) * step; y <= e.max.y; y += step)
+    s.polylines.push_back({{{e.min.x, y}, {e.max.x, y}}, palette::grid, 1.0f});
+}
+
+}  // namespace
+
+double grid_spacing(double size) { return nice_step(size / 8.0); }
+
+Scene scene_from_poses(const Project& p, const std::vector<LinkPose>& poses,
+                       const RobotOverlay& overlay) {
+  SQUAMA_ASSERT(poses.size() == p.links.size(), "one pose per link");
+  Scene s;
+  s.title = overlay.title;
+  for (size_t i = 0; i < p.links.size(); ++i) {
+    const Link& l = p.links[i];
+    const LinkPose& q = poses[i];
+    s.boxes.push_back({q.origin(), q.theta, {0.5 * l.length, 0.5 * l.width}, palette::link_fill,
+                       palette::link_outline});
+    double d = i < p.design.orientation.size() ? p.design.orientation[i] : 0.0;
+    Vec2 mid = q.to_world({0.25 * l.length, 0.0});
+    Vec2 half = 0.15 * l.length * Vec2{std::cos(q.theta + d), std::sin(q.theta + d)};
+    s.arrows.push_back({mid - half, mid + half, palette::scale_axis, 2.0f, 7.0f});
+    if (overlay.link_labels)
+      s.labels.push_back({q.to_world({0.0, 0.5 * l.width + 0.4 * l.width}), l.name, palette::ink,
+                          Align::center, 13.0f});
+  }
+  for (const Joint& j : p.joints) {
+    double r = 0.3 * std::min(p.links[j.parent].width, p.links[j.child].width);
+    s.circles.push_back({poses[j.parent].to_world(j.parent_anchor), r, palette::joint,
+                         palette::link_outline, 1.0f});
+  }
+  for (const auto& trace : overlay.traces)
+    if (trace.size() > 1) s.polylines.push_back({trace, palette::trace, 1.5f});
+  for (const ForceArrow& f : overlay.forces)
+    s.arrows.push_back({f.at, f.at + overlay.metres_per_newton * f.force, palette::force});
+  for (Vec2 t : overlay.targets)
+    s.circles.push_back({t, overlay.target_radius, {0, 0, 0, 0}, palette::target, 2.0f});
+
+  Extent e = bounds_of(s);
+  double size = std::max({e.max.x - e.min.x, e.max.y - e.min.y, 0.05});
+  Vec2 centre{0.5 * (e.min.x + e.max.x), 0.5 * (e.min.y + e.max.y)};
+  double half = 0.5 * size * 1.2;
+  s.extent = {centre - Vec2{half, half}, centre + Vec2{half, half}};
+  Scene grid;
+  add_grid(grid, s.extent);
+  s.polylines.insert(s.polylines.begin(), grid.polylines.begin(), grid.polylines.end());
+  return s;
+}
+
+}  // namespace squama::scene
