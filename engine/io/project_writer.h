@@ -2,7 +2,9 @@
 // read_project reads back to the same Project: every field the reader reads is
 // written, and angles are written as the shortest degree value whose
 // conversion gives back the same radians, so load -> save -> load is exact
-// (apart from source line numbers).
+// (apart from source line numbers). Exactness holds for every angle that came
+// from degrees (read from a file, or edited in degrees); an arbitrary radian
+// value may come back an ulp away, as not every double is a converted degree.
 //
 // Comments, key order and formatting of the original file are NOT preserved:
 // the project is regenerated from the model (toml++, which the reader uses,

@@ -12,7 +12,8 @@ namespace squama {
 std::string toml_number(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return fmt::format("{}", v);  // shortest round-trip representation
+  if (v == 0 && std::signbit(v)) return "-0.0";  // "-0" would read as the integer 0
+  return fmt::format("{}", v);                     // shortest round-trip representation
 }
 
 std::string toml_string(const std::string& s) {
