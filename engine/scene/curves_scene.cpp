@@ -29,9 +29,9 @@ void add_ticks(Scene& s, const std::vector<double>& ticks, bool x_axis, const Ch
     Vec2 tick_end = x_axis ? p - Vec2{0, 0.02} : p - Vec2{0.02, 0};
     s.polylines.push_back({{p, tick_end}, palette::ink, 1.0f});
     if (x_axis)
-      s.labels.push_back({p - Vec2{0, 0.06}, tick_label(v, step), palette::ink, Align::center, 12.0f});
+      s.labels.push_back({p - Vec2{0, 0.06}, tick_label(v, step), palette::ink, Align::center, 13.0f});
     else
-      s.labels.push_back({p - Vec2{0.035, 0}, tick_label(v, step), palette::ink, Align::right, 12.0f});
+      s.labels.push_back({p - Vec2{0.035, 0}, tick_label(v, step), palette::ink, Align::right, 13.0f});
   }
 }
 
@@ -84,7 +84,7 @@ Scene curves_scene(const CsvTable& t, int xc, const std::vector<int>& ycs, const
     flush();
     Vec2 key{kPlotWidth + 0.05, kPlotHeight - 0.06 * static_cast<double>(i)};
     s.polylines.push_back({{key, key + Vec2{0.06, 0}}, c, 3.0f});
-    s.labels.push_back({key + Vec2{0.08, 0}, t.columns[ycs[i]], palette::ink, Align::left, 12.0f});
+    s.labels.push_back({key + Vec2{0.08, 0}, t.columns[ycs[i]], palette::ink, Align::left, 13.0f});
   }
   s.labels.push_back({{0.5 * kPlotWidth, -0.14}, t.columns[xc], palette::ink, Align::center, 13.0f});
   s.labels.push_back({{0.5 * kPlotWidth, kPlotHeight + 0.07}, s.title, palette::ink, Align::center, 14.0f});

@@ -52,7 +52,7 @@ Scene friction_chart_scene(const ScaleType& scale, double d, const std::string& 
     for (int i = 0; i < 72; ++i) ring.points.push_back(polar(r, i * kPi / 36));
     s.polylines.push_back(std::move(ring));
     s.labels.push_back({polar(r, kPi / 8) + Vec2{0.01, 0}, fmt::format("{:g}", r),
-                        palette::faint_text, Align::left, 11.0f});
+                        palette::faint_text, Align::left, 13.0f});
   }
   for (int k = 0; k < kProfilePoints; ++k)
     s.polylines.push_back({{{0, 0}, radar_point(outer, k, d)}, palette::grid, 1.0f});
@@ -73,7 +73,7 @@ Scene friction_chart_scene(const ScaleType& scale, double d, const std::string& 
 
   double pad = 0.25 * outer;
   s.labels.push_back({{0, outer + pad}, s.title, palette::ink, Align::center, 15.0f});
-  add_legend(s, {-outer - pad, -outer - 0.3 * pad}, 0.25 * outer, 12.0f);
+  add_legend(s, {-outer - pad, -outer - 0.3 * pad}, 0.25 * outer, 13.0f);
   s.extent = {{-outer - 1.5 * pad, -outer - 1.6 * pad - 1.65 * 0.25 * outer},
               {outer + 1.5 * pad, outer + 1.5 * pad}};
   return s;

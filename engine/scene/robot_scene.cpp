@@ -61,6 +61,9 @@ Scene scene_from_poses(const Project& p, const std::vector<LinkPose>& poses,
   Scene grid;
   add_grid(grid, s.extent);
   s.polylines.insert(s.polylines.begin(), grid.polylines.begin(), grid.polylines.end());
+  if (!s.title.empty())
+    s.labels.push_back({{s.extent.min.x + 0.03 * 2 * half, s.extent.max.y - 0.03 * 2 * half}, s.title,
+                        palette::ink, Align::left, 14.0f});
   return s;
 }
 

@@ -52,9 +52,9 @@ Scene topology_scene(const Project& p) {
     Vec2 a = at[j.parent], b = at[j.child];
     s.polylines.push_back({{a, b}, palette::ink, 2.0f});
     Vec2 mid = 0.5 * (a + b);
-    s.labels.push_back({mid + Vec2{0, 0.12}, j.name, palette::ink, Align::center, 12.0f});
+    s.labels.push_back({mid + Vec2{0, 0.12}, j.name, palette::ink, Align::center, 13.0f});
     s.labels.push_back({mid - Vec2{0, 0.12}, fmt::format("servo {}", j.servo_id),
-                        palette::faint_text, Align::center, 11.0f});
+                        palette::faint_text, Align::center, 13.0f});
   }
   for (size_t i = 0; i < p.links.size(); ++i) {
     bool root = t.parent_joint[i] < 0;
@@ -63,7 +63,7 @@ Scene topology_scene(const Project& p) {
     s.labels.push_back({at[i] - Vec2{0, kNodeRadius + 0.1}, p.links[i].name, palette::ink,
                         Align::center, 13.0f});
     s.labels.push_back({at[i] - Vec2{0, kNodeRadius + 0.24}, p.links[i].scale,
-                        palette::faint_text, Align::center, 11.0f});
+                        palette::faint_text, Align::center, 13.0f});
   }
   Extent e = bounds_of(s);
   s.extent = {e.min - Vec2{0.5, 0.3}, e.max + Vec2{0.5, 0.5}};

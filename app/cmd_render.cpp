@@ -1,0 +1,93 @@
+// `squama render PROJECT|RUN --view NAME --out FILE`: draws a view offscreen
+// (OSMesa, no display needed) with the GUI's drawing code, as PNG, a PNG
+// sequence, or an animated GIF.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/commands.h"
+#include "app/gui/gif_writer.h"
+#include "app/gui/offscreen_renderer.h"
+#include "app/gui/view_inputs.h"
+#include "engine/util/user_error.h"
+
+namespace squama::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Options {
+  gui::ViewRequest request;
+  std::string out;
+  int width = 800;
+  int height = 600;
+  int frames = 0;
+  double fps = 10;
+};
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+void render_sequence(const Options& o, const gui::ViewInputs& in, gui::OffscreenRenderer& r) {
+  if (!in.trajectory)
+    throw UserError("--frames needs a trajectory (--trajectory FILE, or a run directory with "
+                    "trajectory.csv) and --view simulation");
+  std::vector<gui::Image> images;
+  const int n = o.frames;
+  for (int i = 0; i < n; ++i) {
+    double t = in.trajectory->start() +
+               (n > 1 ? (in.trajectory->end() - in.trajectory->start()) * i / (n - 1) : 0.0);
+    images.push_back(r.render(gui::simulation_scene(in, t)));
+  }
+  if (ends_with(o.out, ".gif")) {
+    gui::write_gif(images, std::max(1, static_cast<int>(std::lround(100.0 / o.fps))), o.out);
+    std::printf("wrote %s (%d frames)\n", o.out.c_str(), n);
+    return;
+  }
+  for (int i = 0; i < n; ++i) gui::write_png(images[i], fs::path(o.out) / fmt::format("frame_{:04d}.png", i));
+  std::printf("wrote %d frames to %s/\n", n, o.out.c_str());
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render a view offscreen to PNG (or a frame sequence / animated GIF)");
+  gui::ViewRequest& q = o->request;
+  cmd->add_option("source", q.source, "Project TOML file, or a run directory (DIR/project.toml)")
+      ->required();
+  cmd->add_option("--view", q.view, "friction | topology | simulation | curves")
+      ->required()
+      ->check(CLI::IsMember({"friction", "topology", "simulation", "curves"}));
+  cmd->add_option("--out", o->out, "Output PNG file; with --frames: a directory or a .gif file")
+      ->required();
+  cmd->add_option("--design", q.design_file, "Design file (orientation_deg = [...], TOML or JSON)");
+  cmd->add_option("--time", q.time, "Time in the trajectory, s (simulation view)");
+  cmd->add_option("--trajectory", q.trajectory_file,
+                  "Trajectory CSV (t, <link>_x, <link>_y, <link>_theta); default RUN/trajectory.csv");
+  cmd->add_option("--csv", q.csv_file, "CSV file for the curves view (header row; first column = x)");
+  cmd->add_option("--link", q.link, "Friction view: only this link");
+  cmd->add_option("--scales", q.scales_dir, "Scale library directory (default: shipped scales/)");
+  cmd->add_option("--width", o->width, "Image width, pixels")->check(CLI::Range(16, 8192));
+  cmd->add_option("--height", o->height, "Image height, pixels")->check(CLI::Range(16, 8192));
+  cmd->add_option("--frames", o->frames, "Render N frames evenly over the trajectory")
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--fps", o->fps, "Frames per second of an animated GIF")->check(CLI::Range(0.5, 100.0));
+  cmd->callback([o] {
+    gui::ViewInputs in = gui::load_view_inputs(o->request);
+    gui::OffscreenRenderer renderer(o->width, o->height);
+    if (o->frames > 0) {
+      render_sequence(*o, in, renderer);
+      return;
+    }
+    gui::write_png(renderer.render(gui::view_scene(in)), o->out);
+    std::printf("wrote %s\n", o->out.c_str());
+  });
+}
+
+}  // namespace squama::app
