@@ -12,7 +12,7 @@ catch_discover_tests(squama_engine_tests)
 
 file(GLOB SQUAMA_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(squama_app_tests test_main.cpp test_paths.cpp ${SQUAMA_APP_TESTS})
-target_link_libraries(squama_app_tests PRIVATE squama_engine Catch2::Catch2 squama_warnings)
+target_link_libraries(squama_app_tests PRIVATE squama_engine squama_gui Catch2::Catch2 squama_warnings)
 target_compile_definitions(squama_app_tests PRIVATE
   SQUAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SQUAMA_BINARY="$<TARGET_FILE:squama>")
 target_include_directories(squama_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

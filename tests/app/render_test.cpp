@@ -1,0 +1,167 @@
+// `squama render` draws real pictures: read the PNGs back and find the robot,
+// the chart lines and the graph nodes where the scene puts them.
+#include <stb_image.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <set>
+
+#include "engine/io/project_reader.h"
+#include "engine/model/rest_pose.h"
+#include "engine/scene/curves_scene.h"
+#include "engine/scene/friction_chart.h"
+#include "engine/io/trajectory.h"
+#include "engine/scene/palette.h"
+#include "engine/scene/robot_scene.h"
+#include "engine/scene/topology_scene.h"
+#include "engine/scene/view.h"
+#include "test_paths.h"
+
+using namespace squama;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Png {
+  int width = 0, height = 0;
+  std::unique_ptr<unsigned char, void (*)(void*)> data{nullptr, stbi_image_free};
+  bool near(Vec2 at, scene::Color c, int radius = 3, int tolerance = 40) const {
+    for (int dy = -radius; dy <= radius; ++dy)
+      for (int dx = -radius; dx <= radius; ++dx) {
+        int x = static_cast<int>(std::lround(at.x)) + dx, y = static_cast<int>(std::lround(at.y)) + dy;
+        if (x < 0 || y < 0 || x >= width || y >= height) continue;
+        const unsigned char* p = data.get() + 4 * (static_cast<size_t>(y) * width + x);
+        if (std::abs(p[0] - c.r) + std::abs(p[1] - c.g) + std::abs(p[2] - c.b) <= tolerance) return true;
+      }
+    return false;
+  }
+  size_t distinct_colours() const {
+    std::set<unsigned> seen;
+    for (int i = 0; i < width * height; ++i) {
+      const unsigned char* p = data.get() + 4 * i;
+      seen.insert((p[0] << 16) | (p[1] << 8) | p[2]);
+    }
+    return seen.size();
+  }
+};
+
+Png load_png(const fs::path& file) {
+  Png png;
+  int channels = 0;
+  png.data.reset(stbi_load(file.c_str(), &png.width, &png.height, &channels, 4));
+  REQUIRE(png.data);
+  return png;
+}
+
+const ScaleLibrary& library() {
+  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
+  return lib;
+}
+
+const std::string kProject = test::project_path("three_link_square_rearward.toml").string();
+
+Png render(const std::string& args, const fs::path& out) {
+  auto r = test::run_squama("render '" + kProject + "' " + args + " --out '" + out.string() + "'");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  return load_png(out);
+}
+
+}  // namespace
+
+TEST_CASE("render: simulation view shows every link of the rest pose where the view puts it") {
+  fs::path dir = test::temp_dir("render_sim");
+  Png png = render("--view simulation --width 640 --height 480", dir / "sim.png");
+  CHECK(png.width == 640);
+  CHECK(png.height == 480);
+  CHECK(png.distinct_colours() > 10);
+  Project p = read_project(kProject, library());
+  std::vector<LinkPose> poses = rest_poses(p);
+  scene::View view = scene::fit_view(scene::scene_from_poses(p, poses), 640, 480);
+  for (const LinkPose& q : poses) CHECK(png.near(view.to_pixel(q.origin()), scene::palette::link_fill, 0, 6));
+  // ... and not far outside the robot: 0.1 m ahead of the head is ground.
+  CHECK_FALSE(png.near(view.to_pixel({0.1, 0.0}), scene::palette::link_fill, 0, 6));
+}
+
+TEST_CASE("render: friction view draws the raw profile through its radar points") {
+  fs::path dir = test::temp_dir("render_friction");
+  Png png = render("--view friction", dir / "friction.png");
+  CHECK(png.width == 800);
+  CHECK(png.height == 600);
+  Project p = read_project(kProject, library());
+  scene::Scene s = scene::friction_charts_scene(p, library());
+  scene::View view = scene::fit_view(s, 800, 600);
+  scene::Scene one = scene::friction_chart_scene(library().at("rearward"), 0.0);
+  Vec2 shift = s.extent.min - one.extent.min;  // the first chart's placement
+  const ScaleType& rear = library().at("rearward");
+  for (int k = 0; k < 8; ++k) {
+    Vec2 at = view.to_pixel(scene::radar_point(rear.mu[k], k, 0.0) + shift);
+    CHECK(png.near(at, scene::palette::raw_profile));
+  }
+  CHECK(png.near(view.to_pixel(shift), scene::palette::scale_axis, 4));  // the axis arrow starts at the centre
+}
+
+TEST_CASE("render: topology view draws one node per link") {
+  fs::path dir = test::temp_dir("render_topology");
+  Png png = render("--view topology --width 500 --height 300", dir / "topology.png");
+  CHECK(png.width == 500);
+  Project p = read_project(kProject, library());
+  scene::Scene s = scene::topology_scene(p);
+  scene::View view = scene::fit_view(s, 500, 300);
+  for (Vec2 at : scene::topology_layout(p)) CHECK(png.near(view.to_pixel(at), scene::palette::node_fill, 0, 6));
+}
+
+TEST_CASE("render: curves view plots the CSV's numeric columns") {
+  fs::path dir = test::temp_dir("render_curves");
+  std::ofstream(dir / "log.csv") << "step,reward,loss\n0,0,1\n1,1,0.5\n2,4,0.25\n3,9,0.125\n";
+  Png png = render("--view curves --csv '" + (dir / "log.csv").string() + "'", dir / "curves.png");
+  CsvTable t = read_csv((dir / "log.csv").string());
+  scene::Scene s = scene::curves_scene(t, 0, {1, 2});
+  scene::View view = scene::fit_view(s, 800, 600);
+  scene::ChartAxes axes = scene::chart_axes(t, 0, {1, 2});
+  CHECK(png.near(view.to_pixel(axes.to_chart(2, 4)), scene::palette::series(0)));
+  CHECK(png.near(view.to_pixel(axes.to_chart(1, 0.5)), scene::palette::series(1)));
+}
+
+TEST_CASE("render: a trajectory gives frame sequences and an animated GIF") {
+  fs::path dir = test::temp_dir("render_frames");
+  std::ofstream(dir / "trajectory.csv")
+      << "t,com_x,com_y,heading_rad,neck,waist,head_x,head_y,head_theta,mid_x,mid_y,mid_theta,tail_x,"
+         "tail_y,tail_theta\n"
+         "0,-0.1,0,0,0,0,0,0,0,-0.1,0,0,-0.2,0,0\n"
+         "1,0,0,0,0,0,0.1,0,0,0,0,0,-0.1,0,0\n";
+  std::string traj = " --trajectory '" + (dir / "trajectory.csv").string() + "'";
+  auto seq = test::run_squama("render '" + kProject + "' --view simulation --frames 3 --width 64 --height 48" +
+                              traj + " --out '" + (dir / "seq").string() + "'");
+  INFO(seq.output);
+  CHECK(seq.exit_code == 0);
+  CHECK(fs::exists(dir / "seq" / "frame_0002.png"));
+  auto gif = test::run_squama("render '" + kProject + "' --view simulation --frames 4 --width 64 --height 48" +
+                              traj + " --out '" + (dir / "walk.gif").string() + "'");
+  CHECK(gif.exit_code == 0);
+  std::ifstream in(dir / "walk.gif", std::ios::binary);
+  std::string head(6, '\0');
+  in.read(head.data(), 6);
+  CHECK(head == "GIF89a");
+  // At t = 0.5 s the head has moved 0.05 m forward: the view follows the trajectory.
+  Png half = render("--view simulation --time 0.5" + traj, dir / "t.png");
+  Project p = read_project(kProject, library());
+  Trajectory tr = trajectory_from_csv(read_csv((dir / "trajectory.csv").string()), p);
+  scene::RobotOverlay overlay;
+  overlay.traces.push_back(tr.path(0));
+  scene::View view = scene::fit_view(scene::scene_from_poses(p, tr.at(0.5), overlay), 800, 600);
+  for (const LinkPose& q : tr.at(0.5)) CHECK(half.near(view.to_pixel(q.origin()), scene::palette::link_fill, 0, 6));
+  CHECK(half.near(view.to_pixel({0.05 + 0.0475, 0}), scene::palette::link_fill, 0, 6));  // head front edge
+  CHECK_FALSE(half.near(view.to_pixel({0.05 + 0.06, 0}), scene::palette::link_fill, 0, 6));
+}
+
+TEST_CASE("render: bad views and missing inputs are user errors") {
+  CHECK(test::run_squama("render '" + kProject + "' --view nope --out /tmp/x.png").exit_code == 2);
+  auto r = test::run_squama("render '" + kProject + "' --view curves --out /tmp/x.png");
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("--csv") != std::string::npos);
+  CHECK(test::run_squama("render '" + kProject + "' --view simulation --frames 3 --out /tmp/squama_x").exit_code == 2);
+}
