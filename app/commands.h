@@ -10,5 +10,6 @@ namespace squama::app {
 void add_check_command(CLI::App& app);
 void add_scales_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_gui_command(CLI::App& app);
 
 }  // namespace squama::app

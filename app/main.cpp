@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   squama::app::add_check_command(app);
   squama::app::add_scales_command(app);
   squama::app::add_render_command(app);
+  squama::app::add_gui_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

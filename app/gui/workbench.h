@@ -1,0 +1,43 @@
+// The GUI's state: the project being edited, its validation, the save
+// target and the view panels. draw_workbench() lays out one frame; it works
+// inside any ImGui frame (window or offscreen).
+#pragma once
+
+#include <string>
+
+#include "app/gui/scene_canvas.h"
+#include "engine/model/project.h"
+#include "engine/scale/scale_library.h"
+
+namespace squama::gui {
+
+struct Workbench {
+  ScaleLibrary scales;
+  Project project;
+  std::string save_path;   // where Save writes
+  Project saved;           // content at the last load or save (dirty check)
+  Project validated;       // content the current `error` belongs to
+  bool ever_validated = false;
+  std::string error;       // "" = valid (the message `squama check` would print)
+  std::string status;      // result of the last save
+  int friction_link = -1;  // -1 = every link
+  CanvasState friction_canvas, topology_canvas, simulation_canvas;
+};
+
+// Loads `project_file` (a new one-link project when empty). UserError for a
+// bad file, as `squama check` reports it.
+Workbench open_workbench(const std::string& project_file, const std::string& scales_dir);
+
+// Re-runs validation when the project changed since the last run.
+void revalidate(Workbench& wb);
+bool dirty(const Workbench& wb);
+// Writes the project TOML to wb.save_path; the outcome goes to wb.status.
+void save(Workbench& wb);
+
+void draw_workbench(Workbench& wb);
+
+// The editor tables (app/gui/project_tables.cpp).
+void link_table(Workbench& wb);
+void joint_table(Workbench& wb);
+
+}  // namespace squama::gui
