@@ -43,18 +43,30 @@ Image OffscreenRenderer::render(const scene::Scene& s) {
   return render(s, scene::fit_view(s, impl_->width, impl_->height));
 }
 
-Image OffscreenRenderer::render(const scene::Scene& s, const scene::View& view) {
+namespace {
+
+Image frame(ImGuiContext* context, OsmesaContext& gl, ImVec4 clear, const std::function<void()>& draw) {
   ImGuiContext* previous = ImGui::GetCurrentContext();
-  ImGui::SetCurrentContext(impl_->imgui);
+  ImGui::SetCurrentContext(context);
   ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
   ImGui::NewFrame();
-  draw_scene(*ImGui::GetBackgroundDrawList(), s, view, {0, 0});
+  draw();
   ImGui::Render();
-  scene::Color bg = s.background;
-  Image img = impl_->gl->render(*ImGui::GetDrawData(),
-                                {bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f});
+  Image img = gl.render(*ImGui::GetDrawData(), clear);
   ImGui::SetCurrentContext(previous);
   return img;
+}
+
+}  // namespace
+
+Image OffscreenRenderer::render(const scene::Scene& s, const scene::View& view) {
+  scene::Color bg = s.background;
+  return frame(impl_->imgui, *impl_->gl, {bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f},
+               [&] { draw_scene(*ImGui::GetBackgroundDrawList(), s, view, {0, 0}); });
+}
+
+Image OffscreenRenderer::render_ui(const std::function<void()>& draw) {
+  return frame(impl_->imgui, *impl_->gl, {0.1f, 0.1f, 0.12f, 1.0f}, draw);
 }
 
 }  // namespace squama::gui

@@ -3,6 +3,7 @@
 // rasterises it. Create one per image size and reuse it for sequences.
 #pragma once
 
+#include <functional>
 #include <memory>
 
 #include "app/gui/image.h"
@@ -24,6 +25,8 @@ class OffscreenRenderer {
   // The scene through fit_view(scene, width, height), as tests expect.
   Image render(const scene::Scene& scene);
   Image render(const scene::Scene& scene, const scene::View& view);
+  // Any ImGui frame (e.g. the workbench), drawn by `draw` between NewFrame and Render.
+  Image render_ui(const std::function<void()>& draw);
 
  private:
   struct Impl;
