@@ -7,7 +7,7 @@
 #include "engine/io/data_dir.h"
 #include "engine/io/project_reader.h"
 #include "engine/util/user_error.h"
-#include "fabrication/design_input.h"
+#include "engine/io/design_file.h"
 #include "fabrication/fabricate.h"
 
 namespace squama::app {
@@ -35,7 +35,7 @@ void add_fabricate_command(CLI::App& app) {
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
     Project p = read_project(opt->project, scales);
     std::vector<double> orientation =
-        opt->design.empty() ? p.design.orientation : fab::read_design_orientation(opt->design, p);
+        opt->design.empty() ? p.design.orientation : read_design_file(opt->design, p);
     fab::FabricationResult r = fab::fabricate(p, scales, orientation, fab::ChassisParams{});
     fab::write_fabrication(r, opt->out);
     for (size_t i = 0; i < r.bom.links.size(); ++i) {

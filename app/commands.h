@@ -14,5 +14,7 @@ void add_bench_command(CLI::App& app);
 void add_fabricate_command(CLI::App& app);
 void add_deploy_command(CLI::App& app);
 void add_scales_import_command(CLI::App& scales);  // under `scales`
+void add_render_command(CLI::App& app);
+void add_gui_command(CLI::App& app);
 
 }  // namespace squama::app

@@ -3,6 +3,8 @@
 // SI units throughout; angles in radians.
 #pragma once
 
+#include "engine/util/default_equality.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,6 +22,8 @@ struct Link {
   std::string scale;    // scale type id
   bool standalone = false;  // may be connected to nothing (its own body)
   int line = 0;
+
+  SQUAMA_DEFAULT_EQUALITY(Link);
 };
 
 struct Joint {
@@ -40,6 +44,8 @@ struct Joint {
   double torque_limit = 1.67;  // N*m (LX-16A stall ~17 kg*cm)
   double max_speed = 5.24;     // rad/s (LX-16A ~0.2 s / 60 deg)
   int line = 0;
+
+  SQUAMA_DEFAULT_EQUALITY(Joint);
 };
 
 enum class SimMode { planar, contact };
@@ -56,6 +62,8 @@ struct SimulationSettings {
   // one on the Fig. 2 robot and stays within ~3% of the exact rule's limit.
   double friction_temperature = 0.01;
   double max_speed = 50.0;      // m/s, divergence guard
+
+  SQUAMA_DEFAULT_EQUALITY(SimulationSettings);
 };
 
 // Pose and rigid-body velocity of one body, given for one of its links.
@@ -67,16 +75,22 @@ struct BodyInitial {
   Vec2 velocity;                // m/s, of the named link's centre
   double angular_velocity = 0.0;  // rad/s, whole body
   int line = 0;
+
+  SQUAMA_DEFAULT_EQUALITY(BodyInitial);
 };
 
 struct InitialState {
   BodyInitial all;                  // applies to every body without its own entry
   std::vector<BodyInitial> bodies;  // per-body overrides
+
+  SQUAMA_DEFAULT_EQUALITY(InitialState);
 };
 
 struct Design {
   std::vector<double> orientation;  // rad, one per link, in [0, 2pi)
   std::vector<bool> frozen;         // one per link
+
+  SQUAMA_DEFAULT_EQUALITY(Design);
 };
 
 enum class Wave { square, sine };
@@ -88,6 +102,8 @@ struct GaitWave {
   double frequency = 2.0;  // Hz
   double phase = 0.0;      // rad
   double offset = 0.0;     // rad, added to the joint's rest angle
+
+  SQUAMA_DEFAULT_EQUALITY(GaitWave);
 };
 
 enum class TaskType { none, open_loop, point_navigation };
@@ -104,6 +120,8 @@ struct Task {
   double arrival_radius = 0.05;  // m
   double episode_seconds = 30.0;
   double arrival_bonus = 1.0;
+
+  SQUAMA_DEFAULT_EQUALITY(Task);
 };
 
 struct TrustRegionSettings {
@@ -113,6 +131,8 @@ struct TrustRegionSettings {
   int success_tolerance = 3;
   int failure_tolerance = 0;  // 0 = max(4, number of free links)
   int candidates = 1000;
+
+  SQUAMA_DEFAULT_EQUALITY(TrustRegionSettings);
 };
 
 struct OptimizerSettings {
@@ -125,6 +145,8 @@ struct OptimizerSettings {
   std::string external_command;
   std::string nlopt_algorithm = "LN_COBYLA";
   TrustRegionSettings trust_region;
+
+  SQUAMA_DEFAULT_EQUALITY(OptimizerSettings);
 };
 
 struct Project {
@@ -144,6 +166,9 @@ struct Project {
   int joint_index(const std::string& name) const;
   double total_length() const;
   double total_mass() const;
+
+  // Field-wise; includes source lines and file (clear them to compare content).
+  SQUAMA_DEFAULT_EQUALITY(Project);
 };
 
 }  // namespace squama

@@ -2,10 +2,6 @@
 
 namespace squama {
 
-Vec2 link_point(const LinkPose& pose, Vec2 local) {
-  return Vec2{pose.x, pose.y} + rotate(local, pose.theta);
-}
-
 const BodyInitial& initial_for_body(const Project& p, const Topology& t, int body) {
   for (const BodyInitial& b : p.initial.bodies)
     if (t.body_of_link[b.link_index] == body) return b;
@@ -26,7 +22,7 @@ std::vector<LinkPose> rest_poses(const Project& p, const Topology& t) {
     const LinkPose& parent = pose[jt.parent];
     LinkPose child;
     child.theta = parent.theta + jt.rest_angle;
-    Vec2 anchor = link_point(parent, jt.parent_anchor);
+    Vec2 anchor = parent.to_world(jt.parent_anchor);
     Vec2 origin = anchor - rotate(jt.child_anchor, child.theta);
     child.x = origin.x;
     child.y = origin.y;

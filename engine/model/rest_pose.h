@@ -5,16 +5,11 @@
 
 #include <vector>
 
+#include "engine/model/link_pose.h"
 #include "engine/model/project.h"
 #include "engine/model/topology.h"
 
 namespace squama {
-
-struct LinkPose {
-  double x = 0.0;  // m, world
-  double y = 0.0;
-  double theta = 0.0;  // rad, heading of the link's +x axis
-};
 
 // The initial-state entry that applies to `body`.
 const BodyInitial& initial_for_body(const Project& project, const Topology& topology, int body);
@@ -23,8 +18,5 @@ const BodyInitial& initial_for_body(const Project& project, const Topology& topo
 // child heading = parent heading + rest_angle, and the joint anchors coincide.
 std::vector<LinkPose> rest_poses(const Project& project, const Topology& topology);
 std::vector<LinkPose> rest_poses(const Project& project);
-
-// World position of a point given in a link's frame.
-Vec2 link_point(const LinkPose& pose, Vec2 local);
 
 }  // namespace squama

@@ -1,6 +1,8 @@
 // A plain 2-vector for hot loops (friction, planar kinematics).
 #pragma once
 
+#include "engine/util/default_equality.h"
+
 #include <cmath>
 
 namespace squama {
@@ -8,6 +10,7 @@ namespace squama {
 struct Vec2 {
   double x = 0.0;
   double y = 0.0;
+  SQUAMA_DEFAULT_EQUALITY(Vec2);
 };
 
 inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
