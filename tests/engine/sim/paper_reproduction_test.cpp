@@ -1,0 +1,96 @@
+// Paper reproductions: Fig. 2 (isotropic friction cannot locomote), Fig. 4
+// (maximal dissipation bends sliding boxes toward low friction), Sec. 8.2
+// (rearward scales make the 3-link square-wave gait move forward).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "engine/friction/friction_law.h"
+#include "engine/io/project_reader.h"
+#include "engine/task/open_loop_run.h"
+#include "engine/util/angles.h"
+#include "test_paths.h"
+
+using namespace squama;
+
+namespace {
+
+const ScaleLibrary& library() {
+  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
+  return lib;
+}
+
+Project project(const std::string& name) {
+  return read_project(test::project_path(name).string(), library());
+}
+
+OpenLoopRun simulate(const Project& p, double seconds) {
+  SimModel model(p, library());
+  Simulator sim(model);
+  return run_open_loop(sim, seconds, 0.1);
+}
+
+// Reference for one box: a point mass under the same friction law, integrated
+// independently of Simbody at a tenth of the step.
+Vec2 point_mass_stop(const Project& p, int box, Vec2 v0, double seconds) {
+  const Link& l = p.links[box];
+  const FrictionPolygon& poly = library().at(l.scale).polygon;
+  FrictionLaw law{p.sim.friction_eps, p.sim.friction_temperature};
+  const double dt = p.sim.time_step / 10;
+  Vec2 x{0, 0}, v = v0;
+  double c = std::cos(p.design.orientation[box]), s = std::sin(p.design.orientation[box]);
+  for (long k = 0; k < std::lround(seconds / dt); ++k) {
+    v = v + (dt / l.mass) * friction_force(poly, law, v, c, s, l.mass * p.sim.gravity);
+    x = x + dt * v;
+  }
+  return x;
+}
+
+}  // namespace
+
+TEST_CASE("paper Fig. 2: isotropic displacement is below 10% of both anisotropic ones") {
+  double iso02 = simulate(project("fig2_iso_0.2.toml"), 10).summary.com_displacement;
+  double iso08 = simulate(project("fig2_iso_0.8.toml"), 10).summary.com_displacement;
+  double dir = simulate(project("fig2_directional.toml"), 10).summary.com_displacement;
+  double lr = simulate(project("fig2_left_right.toml"), 10).summary.com_displacement;
+  INFO("iso 0.2: " << iso02 << " iso 0.8: " << iso08 << " directional: " << dir << " left-right: " << lr);
+  double smaller = std::min(dir, lr);
+  CHECK(iso02 < 0.1 * smaller);
+  CHECK(iso08 < 0.1 * smaller);
+  CHECK(dir > 0.1);  // real locomotion: a body length and more
+}
+
+TEST_CASE("paper Fig. 4: pushed boxes follow maximal dissipation and bend toward low friction") {
+  Project p = project("fig4_boxes.toml");
+  const double seconds = 2.0;
+  OpenLoopRun run = simulate(p, seconds);
+  const std::vector<LinkPose>& end = run.samples.back().links;
+  for (int k = 0; k < 8; ++k) {
+    const BodyInitial& init = p.initial.bodies[k];
+    Vec2 moved = Vec2{end[k].x, end[k].y} - init.position;
+    Vec2 expect = point_mass_stop(p, k, init.velocity, seconds);
+    INFO("box " << k << " moved (" << moved.x << ", " << moved.y << ") point mass (" << expect.x
+                << ", " << expect.y << ")");
+    CHECK(norm(moved - expect) < 0.002);          // m: the simulator applies the law exactly
+    CHECK(std::abs(end[k].theta) < 1e-9);         // equal forces at both contacts: no spin
+    double bend = wrap_pi(std::atan2(moved.y, moved.x) - std::atan2(init.velocity.y, init.velocity.x));
+    if (k == 0 || k == 4) {
+      CHECK(std::abs(moved.y) < 1e-9);  // pushed along the profile's symmetry axis: straight
+    } else if (k == 1 || k == 7) {
+      // 45 deg off the low-friction axis: the force is not opposite the velocity, the path
+      // turns toward +x (clockwise for box 1, counter-clockwise for box 7) by > 10 deg.
+      CHECK(bend * (k == 1 ? -1 : 1) > deg_to_rad(10));
+    }
+  }
+  // Low friction along +x: the box pushed along +x slides 5x farther than the one along -x.
+  CHECK(end[0].x - 1.0 == Approx(5 * (-1.0 - end[4].x)).epsilon(0.05));
+}
+
+TEST_CASE("paper Sec. 8.2: rearward scales move the square-wave robot 5x farther than isotropic") {
+  RunSummary rear = simulate(project("three_link_square_rearward.toml"), 10).summary;
+  RunSummary iso = simulate(project("three_link_square_iso.toml"), 10).summary;
+  INFO("rearward forward " << rear.forward_distance << " m, isotropic " << iso.forward_distance << " m");
+  CHECK(rear.forward_distance > 0.5);
+  CHECK(rear.forward_distance > 5 * std::abs(iso.forward_distance));
+  CHECK(rear.com_displacement > 5 * iso.com_displacement);
+}

@@ -1,0 +1,94 @@
+// Physical sanity of the simulator: passive motion only loses energy, a
+// diverging simulation stops with a clear error, and a worker state is
+// independent of other workers on the same model.
+#include <catch2/catch.hpp>
+
+#include "engine/io/project_reader.h"
+#include "engine/model/chain_robot.h"
+#include "engine/task/open_loop_run.h"
+#include "engine/util/angles.h"
+#include "test_paths.h"
+
+using namespace squama;
+
+namespace {
+
+const ScaleLibrary& library() {
+  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
+  return lib;
+}
+
+}  // namespace
+
+TEST_CASE("simulator: with no actuation and initial velocities kinetic energy never increases") {
+  ChainSpec spec;
+  spec.links = 5;
+  spec.kp = 0.0;
+  spec.kd = 0.0;
+  Project p = make_chain_robot(spec);
+  p.task.type = TaskType::none;
+  p.initial.all.velocity = {0.6, 0.3};
+  p.initial.all.angular_velocity = 4.0;
+  SimModel model(p, library());
+  Simulator sim(model);
+  double ke = sim.kinetic_energy();
+  REQUIRE(ke > 0.01);
+  double worst = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    sim.step();
+    double next = sim.kinetic_energy();
+    worst = std::max(worst, next - ke);
+    ke = next;
+  }
+  INFO("largest increase " << worst << " J");
+  CHECK(worst <= 1e-12);
+  CHECK(ke < 1e-4);  // friction brought it (nearly) to rest within 3 s
+}
+
+TEST_CASE("simulator: a diverging simulation stops with an error naming the time and link") {
+  ChainSpec spec;
+  spec.links = 3;
+  Project p = make_chain_robot(spec);
+  p.initial.all.velocity = {80.0, 0.0};  // beyond simulation.max_speed = 50 m/s
+  SimModel model(p, library());
+  Simulator sim(model);
+  try {
+    sim.step();
+    FAIL("expected SimulationDiverged");
+  } catch (const SimulationDiverged& e) {
+    std::string what = e.what();
+    CHECK(what.find("simulation diverged at t = 0.0010 s") != std::string::npos);
+    CHECK(what.find("link 'link") != std::string::npos);
+    CHECK(what.find("simulation.max_speed") != std::string::npos);
+  }
+}
+
+TEST_CASE("simulator: workers sharing one model are independent and deterministic") {
+  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), library());
+  SimModel model(p, library());
+  Simulator a(model), b(model);
+  b.set_orientations({1.0, 2.0, 3.0});
+  RunSummary rb = run_open_loop(b, 1.0, 0.0).summary;
+  RunSummary ra = run_open_loop(a, 1.0, 0.0).summary;
+  Simulator c(model);
+  RunSummary rc = run_open_loop(c, 1.0, 0.0).summary;
+  CHECK(ra.final_com.x == rc.final_com.x);  // bit-identical
+  CHECK(ra.final_com.y == rc.final_com.y);
+  CHECK(rb.final_com.x != ra.final_com.x);
+  a.reset();
+  RunSummary again = run_open_loop(a, 1.0, 0.0).summary;
+  CHECK(again.final_com.x == ra.final_com.x);
+}
+
+TEST_CASE("simulator: servos track a held reference within the joint limits") {
+  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), library());
+  p.task.type = TaskType::none;
+  SimModel model(p, library());
+  Simulator sim(model);
+  sim.set_targets({deg_to_rad(45), deg_to_rad(-170)});  // the second is clamped to -120 deg
+  sim.run(2000);
+  std::vector<double> q;
+  sim.joint_angles(q);
+  CHECK(q[0] == Approx(deg_to_rad(45)).margin(deg_to_rad(2)));
+  CHECK(q[1] == Approx(deg_to_rad(-120)).margin(deg_to_rad(2)));
+}
