@@ -156,6 +156,8 @@ void read_simulation(TomlTable& root, Project& p) {
   s.friction_eps = t->positive_or("friction_eps", s.friction_eps);
   s.friction_temperature = t->non_negative_or("friction_temperature", s.friction_temperature);
   s.max_speed = t->positive_or("max_speed", s.max_speed);
+  s.contact_sinkage = t->positive_or("contact_sinkage", s.contact_sinkage);
+  s.contact_damping_ratio = t->positive_or("contact_damping_ratio", s.contact_damping_ratio);
   t->finish();
 }
 

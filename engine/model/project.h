@@ -62,6 +62,9 @@ struct SimulationSettings {
   // one on the Fig. 2 robot and stays within ~3% of the exact rule's limit.
   double friction_temperature = 0.01;
   double max_speed = 50.0;      // m/s, divergence guard
+  // contact mode: penalty ground contact
+  double contact_sinkage = 0.0005;     // m, static penetration under a link's weight
+  double contact_damping_ratio = 0.7;  // of critical, per contact point
 
   SQUAMA_DEFAULT_EQUALITY(SimulationSettings);
 };

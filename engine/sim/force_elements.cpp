@@ -1,5 +1,7 @@
 #include "engine/sim/force_elements.h"
 
+#include <algorithm>
+
 namespace squama {
 
 using namespace SimTK;
@@ -34,32 +36,47 @@ template <class Sink>
 void FrictionElement::for_each_contact(const State& state, Sink&& sink) const {
   const Vector& cs = vector_value(impl_.forces.getDiscreteVariable(state, orientation_var_));
   const FrictionLaw& law = model_.friction_law();
+  const bool contact = model_.contact_mode();
   for (const ContactPoint& c : model_.contacts()) {
     const MobilizedBody& body = impl_.matter.getMobilizedBody(impl_.link_body[c.link]);
     const Transform& X = body.getBodyTransform(state);
     const SpatialVec& V = body.getBodyVelocity(state);
-    const Vec3 r = X.R() * Vec3(c.local.x, c.local.y, 0);
+    const Vec3 r = X.R() * Vec3(c.local.x, c.local.y, c.z);
     const Vec3 v = V[1] + V[0] % r;
-    // Scale frame in world = link heading + design orientation.
-    const double lc = X.R().x()[0], ls = X.R().x()[1];
+    double fn = c.fn;
+    if (contact) {
+      // Penalty contact with the ground plane z = 0: spring-damper on the
+      // penetration, never pulling.
+      const double depth = -(X.p()[2] + r[2]);
+      fn = depth > 0 ? std::max(0.0, c.stiffness * depth - c.damping * v[2]) : 0.0;
+    }
+    // Scale frame in world = link heading (its x axis projected on the
+    // ground) + design orientation.
+    double lc = X.R().x()[0], ls = X.R().x()[1];
+    const double len = std::sqrt(lc * lc + ls * ls);
+    if (len > 0) {
+      lc /= len;
+      ls /= len;
+    }
     const double dc = cs[2 * c.link], ds = cs[2 * c.link + 1];
     Vec2 f = friction_force(model_.polygon(c.link), law, {v[0], v[1]}, lc * dc - ls * ds,
-                            ls * dc + lc * ds, c.fn);
-    sink(c, body, r, f);
+                            ls * dc + lc * ds, fn);
+    sink(c, body, r, f, contact ? fn : 0.0);
   }
 }
 
 void FrictionElement::calcForce(const State& state, Vector_<SpatialVec>& body_forces,
                                 Vector_<Vec3>&, Vector&) const {
-  for_each_contact(state, [&](const ContactPoint&, const MobilizedBody& body, const Vec3& r, Vec2 f) {
-    const Vec3 F(f.x, f.y, 0);
+  for_each_contact(state, [&](const ContactPoint&, const MobilizedBody& body, const Vec3& r, Vec2 f,
+                              double normal) {
+    const Vec3 F(f.x, f.y, normal);
     body_forces[body.getMobilizedBodyIndex()] += SpatialVec(r % F, F);
   });
 }
 
 void FrictionElement::contact_forces(const State& state, std::vector<Vec2>& out) const {
   out.clear();
-  for_each_contact(state, [&](const ContactPoint&, const MobilizedBody&, const Vec3&, Vec2 f) {
+  for_each_contact(state, [&](const ContactPoint&, const MobilizedBody&, const Vec3&, Vec2 f, double) {
     out.push_back(f);
   });
 }

@@ -17,8 +17,24 @@ std::vector<ContactPoint> planar_contact_points(const Project& p) {
   for (size_t i = 0; i < p.links.size(); ++i) {
     const Link& l = p.links[i];
     double fn = 0.5 * l.mass * p.sim.gravity;
-    out.push_back({static_cast<int>(i), {a * l.length, 0.0}, fn});
-    out.push_back({static_cast<int>(i), {-a * l.length, 0.0}, fn});
+    out.push_back({static_cast<int>(i), {a * l.length, 0.0}, 0.0, fn, 0.0, 0.0});
+    out.push_back({static_cast<int>(i), {-a * l.length, 0.0}, 0.0, fn, 0.0, 0.0});
+  }
+  return out;
+}
+
+std::vector<ContactPoint> ground_contact_points(const Project& p) {
+  std::vector<ContactPoint> out;
+  const double a = 1.0 / (2.0 * std::sqrt(3.0));
+  for (size_t i = 0; i < p.links.size(); ++i) {
+    const Link& l = p.links[i];
+    const double share = 0.25 * l.mass;
+    const double fn = share * p.sim.gravity;
+    const double k = fn / p.sim.contact_sinkage;
+    const double c = 2.0 * p.sim.contact_damping_ratio * std::sqrt(k * share);
+    for (double sx : {1.0, -1.0})
+      for (double sy : {1.0, -1.0})
+        out.push_back({static_cast<int>(i), {sx * a * l.length, sy * 0.5 * l.width}, -0.5 * l.height, fn, k, c});
   }
   return out;
 }
@@ -36,9 +52,6 @@ Transform planar_frame(Vec2 p) { return Transform(Rotation(), Vec3(p.x, p.y, 0))
 
 SimModel::SimModel(const Project& project, const ScaleLibrary& scales)
     : project_(project), topology_(build_topology(project)), impl_(std::make_unique<SimModelImpl>()) {
-  if (project.sim.mode != SimMode::planar)
-    throw UserError(project.source_file + ": simulation.mode: 'contact' mode is not implemented yet; "
-                    "use mode = \"planar\"");
   const int n = link_count();
   for (const Link& l : project.links) polygons_.push_back(scales.at(l.scale).polygon);
   for (const Joint& j : project.joints)
@@ -53,7 +66,7 @@ SimModel::SimModel(const Project& project, const ScaleLibrary& scales)
                       std::to_string(max_dissipative_temperature(polygons_[i])) +
                       " keeps friction dissipative)");
   }
-  contacts_ = planar_contact_points(project);
+  contacts_ = contact_mode() ? ground_contact_points(project) : planar_contact_points(project);
   steps_per_control_ =
       static_cast<int>(std::lround(1.0 / (project.sim.control_rate * project.sim.time_step)));
 
@@ -61,10 +74,14 @@ SimModel::SimModel(const Project& project, const ScaleLibrary& scales)
   m.link_body.resize(n);
   // Planar mode: the ground plane is horizontal and hinge axes vertical, so
   // gravity does no work; each link carries its own weight (normal force m g).
+  // Contact mode: free roots in 3D under gravity, on penalty ground contacts.
   for (int link : topology_.order) {
     const Link& l = project.links[link];
     int j = topology_.parent_joint[link];
-    if (j < 0) {
+    if (j < 0 && contact_mode()) {
+      MobilizedBody::Free root(m.matter.Ground(), Transform(), link_body(l), Transform());
+      m.link_body[link] = root.getMobilizedBodyIndex();
+    } else if (j < 0) {
       MobilizedBody::Planar root(m.matter.Ground(), Transform(), link_body(l), Transform());
       m.link_body[link] = root.getMobilizedBodyIndex();
     } else {
@@ -75,6 +92,7 @@ SimModel::SimModel(const Project& project, const ScaleLibrary& scales)
       m.link_body[link] = pin.getMobilizedBodyIndex();
     }
   }
+  if (contact_mode()) Force::Gravity(m.forces, m.matter, -ZAxis, project.sim.gravity);
   auto* friction = new FrictionElement(*this, m);
   auto* servo = new ServoElement(*this, m);
   Force::Custom(m.forces, friction);  // the force subsystem takes ownership
@@ -89,7 +107,8 @@ SimModel::SimModel(const Project& project, const ScaleLibrary& scales)
     m.joint_u.push_back(b.getFirstUIndex(s));
     m.joint_q.push_back(b.getFirstQIndex(s));
   }
-  SQUAMA_ASSERT(m.nu == planar_dofs(topology_, project), "planar DOF count");
+  SQUAMA_ASSERT(m.nu == planar_dofs(topology_, project) + (contact_mode() ? 3 * topology_.body_count() : 0),
+                "DOF count");
   m.joints_to_root.resize(n);
   m.root_u.resize(n);
   for (int i = 0; i < n; ++i) {

@@ -17,8 +17,11 @@ namespace squama {
 // One friction contact: a point in a link frame carrying part of its weight.
 struct ContactPoint {
   int link = -1;
-  Vec2 local;        // m, link frame
-  double fn = 0.0;   // N, normal force (planar mode)
+  Vec2 local;        // m, link frame (x, y)
+  double z = 0.0;    // m, link frame height (contact mode: the bottom face)
+  double fn = 0.0;   // N: the normal force (planar), the static share of the weight (contact)
+  double stiffness = 0.0;  // N/m, contact mode penalty spring
+  double damping = 0.0;    // N*s/m, contact mode penalty damper
 };
 
 struct SimModelImpl;  // Simbody internals (sim/sim_model_impl.h)
@@ -40,6 +43,7 @@ class SimModel {
   const FrictionLaw& friction_law() const { return law_; }
   const ServoParams& servo(int joint) const { return servos_[joint]; }
   int steps_per_control() const { return steps_per_control_; }
+  bool contact_mode() const { return project_.sim.mode == SimMode::contact; }
 
   const SimModelImpl& impl() const { return *impl_; }
 
@@ -58,5 +62,11 @@ class SimModel {
 // x = +-L/(2 sqrt 3), which reproduce a uniformly loaded link's rotational
 // friction moment (second moment L^2/12), each carrying half the weight.
 std::vector<ContactPoint> planar_contact_points(const Project& project);
+
+// Contact mode: the four bottom corners of a link's footprint at the Gauss
+// stations x = +-L/(2 sqrt 3), y = +-W/2, z = -H/2, each a penalty
+// spring-damper sized so the link rests at simulation.contact_sinkage with
+// damping ratio simulation.contact_damping_ratio.
+std::vector<ContactPoint> ground_contact_points(const Project& project);
 
 }  // namespace squama

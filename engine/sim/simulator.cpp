@@ -17,6 +17,7 @@ using SimTK::Stage;
 struct Simulator::State {
   SimTK::State state;
   SimTK::Matrix M;          // mass matrix (work space)
+  SimTK::Vector qdot;       // contact mode: N(q) u (work space)
   Eigen::MatrixXd A;        // M + h * implicit servo and friction terms
   Eigen::VectorXd rhs, du;
   Eigen::MatrixXd Jc;       // 2 x n contact point Jacobian (work space)
@@ -49,25 +50,23 @@ void Simulator::reset() {
   st.setTime(0.0);
   std::vector<LinkPose> pose = rest_poses(p, topo);
   SimTK::Vector& q = st.updQ();
-  SimTK::Vector& u = st.updU();
-  u = 0.0;
+  st.updU() = 0.0;
+  for (int j = 0; j < model_->joint_count(); ++j) q[m.joint_q[j]] = p.joints[j].rest_angle;
   for (int body = 0; body < topo.body_count(); ++body) {
     int root = topo.roots[body];
     const SimTK::MobilizedBody& b = m.matter.getMobilizedBody(m.link_body[root]);
-    int qi = b.getFirstQIndex(st), ui = b.getFirstUIndex(st);
-    q[qi] = pose[root].theta;
-    q[qi + 1] = pose[root].x;
-    q[qi + 2] = pose[root].y;
+    // Contact mode: resting on the ground at the static sinkage.
+    double z = model_->contact_mode() ? 0.5 * p.links[root].height - p.sim.contact_sinkage : 0.0;
+    b.setQToFitTransform(st, SimTK::Transform(SimTK::Rotation(pose[root].theta, SimTK::ZAxis),
+                                              SimTK::Vec3(pose[root].x, pose[root].y, z)));
     // Rigid-body motion given for the reference link.
     const BodyInitial& init = initial_for_body(p, topo, body);
     int ref = init.link_index >= 0 ? init.link_index : root;
     Vec2 r{pose[root].x - pose[ref].x, pose[root].y - pose[ref].y};
     double w = init.angular_velocity;
-    u[ui] = w;
-    u[ui + 1] = init.velocity.x - w * r.y;
-    u[ui + 2] = init.velocity.y + w * r.x;
+    b.setUToFitVelocity(st, SimTK::SpatialVec(SimTK::Vec3(0, 0, w),
+                                              SimTK::Vec3(init.velocity.x - w * r.y, init.velocity.y + w * r.x, 0)));
   }
-  for (int j = 0; j < model_->joint_count(); ++j) q[m.joint_q[j]] = p.joints[j].rest_angle;
   targets_.assign(model_->joint_count(), 0.0);
   SimTK::Vector& servo = m.servo->upd_servo_state(st);
   for (int j = 0; j < model_->joint_count(); ++j) {
@@ -126,14 +125,24 @@ void Simulator::step() {
     A(k, k) += h * (t.implicit_d + h * t.implicit_k);
     rhs[k] -= h * t.implicit_k * u0[k];
   }
-  add_implicit_friction(h);
+  if (!model_->contact_mode()) add_implicit_friction(h);
   s_->lu.compute(A);
   s_->du.noalias() = s_->lu.solve(rhs);
-  // 4. Semi-implicit Euler: u+ = u + h du, q+ = q + h u+ (qdot = u for Planar and Pin).
+  // 4. Semi-implicit Euler: u+ = u + h du, q+ = q + h N(q) u+ (N = I for
+  // Planar and Pin; contact mode's Free roots map angular velocity to
+  // quaternion rates, normalized after the update).
   SimTK::Vector& u = st.updU();
   for (int i = 0; i < n; ++i) u[i] += h * s_->du[i];
-  SimTK::Vector& q = st.updQ();
-  for (int i = 0; i < n; ++i) q[i] += h * u[i];
+  if (model_->contact_mode()) {
+    m.matter.multiplyByN(st, false, st.getU(), s_->qdot);
+    SimTK::Vector& q = st.updQ();
+    for (int i = 0; i < q.size(); ++i) q[i] += h * s_->qdot[i];
+    m.matter.normalizeQuaternions(st);
+  } else {
+    SimTK::Vector& q = st.updQ();
+    for (int i = 0; i < n; ++i) q[i] += h * u[i];
+  }
+  const SimTK::Vector& q = st.getQ();
   // 5. Integral of the tracking error (frozen while saturated: anti-windup).
   {
     SimTK::Vector& servo = m.servo->upd_servo_state(st);
@@ -230,6 +239,14 @@ void Simulator::link_poses(std::vector<LinkPose>& out) const {
     const SimTK::Transform& X = m.matter.getMobilizedBody(m.link_body[i]).getBodyTransform(s_->state);
     out[i] = {X.p()[0], X.p()[1], std::atan2(X.R().x()[1], X.R().x()[0])};
   }
+}
+
+void Simulator::link_heights(std::vector<double>& out) const {
+  const SimModelImpl& m = model_->impl();
+  m.system.realize(s_->state, Stage::Position);
+  out.resize(model_->link_count());
+  for (int i = 0; i < model_->link_count(); ++i)
+    out[i] = m.matter.getMobilizedBody(m.link_body[i]).getBodyTransform(s_->state).p()[2];
 }
 
 void Simulator::link_velocities(std::vector<Vec2>& linear, std::vector<double>& angular) const {

@@ -49,6 +49,8 @@ class Simulator {
 
   // Observations (each realizes the state as needed).
   void link_poses(std::vector<LinkPose>& out) const;
+  // Height [m] of each link's origin above the ground (0 in planar mode).
+  void link_heights(std::vector<double>& out) const;
   void link_velocities(std::vector<Vec2>& linear, std::vector<double>& angular) const;
   void joint_angles(std::vector<double>& out) const;
   void joint_rates(std::vector<double>& out) const;
