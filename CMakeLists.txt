@@ -15,6 +15,9 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags (assertions kept)" FORCE)
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g" CACHE STRING "RelWithDebInfo flags (assertions kept)" FORCE)
 
+# Before any find_package: CGAL's config declares BUILD_TESTING OFF otherwise.
+include(CTest)
+
 option(SQUAMA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SQUAMA_WERROR "Treat warnings as errors" ON)
 
@@ -46,7 +49,6 @@ add_subdirectory(engine)
 add_subdirectory(fabrication)
 add_subdirectory(app)
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

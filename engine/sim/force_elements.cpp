@@ -8,8 +8,10 @@ using namespace SimTK;
 
 namespace {
 
-const Vector& vector_value(const AbstractValue& v) { return Value<Vector>::downcast(v).get(); }
-Vector& vector_value(AbstractValue& v) { return Value<Vector>::updDowncast(v).upd(); }
+// The variables are allocated here as Value<Vector>: a static cast avoids the
+// dynamic_cast of Value::downcast in the hot loop (it was ~15% of a step).
+const Vector& vector_value(const AbstractValue& v) { return static_cast<const Value<Vector>&>(v).get(); }
+Vector& vector_value(AbstractValue& v) { return static_cast<Value<Vector>&>(v).upd(); }
 
 }  // namespace
 
@@ -37,10 +39,21 @@ void FrictionElement::for_each_contact(const State& state, Sink&& sink) const {
   const Vector& cs = vector_value(impl_.forces.getDiscreteVariable(state, orientation_var_));
   const FrictionLaw& law = model_.friction_law();
   const bool contact = model_.contact_mode();
+  // Contacts are grouped by link: fetch each body's pose and velocity once
+  // (every Simbody getter costs a dynamic_cast in Debian's assert-enabled build).
+  int last = -1;
+  const MobilizedBody* body = nullptr;
+  const Transform* Xp = nullptr;
+  const SpatialVec* Vp = nullptr;
   for (const ContactPoint& c : model_.contacts()) {
-    const MobilizedBody& body = impl_.matter.getMobilizedBody(impl_.link_body[c.link]);
-    const Transform& X = body.getBodyTransform(state);
-    const SpatialVec& V = body.getBodyVelocity(state);
+    if (c.link != last) {
+      last = c.link;
+      body = &impl_.matter.getMobilizedBody(impl_.link_body[c.link]);
+      Xp = &body->getBodyTransform(state);
+      Vp = &body->getBodyVelocity(state);
+    }
+    const Transform& X = *Xp;
+    const SpatialVec& V = *Vp;
     const Vec3 r = X.R() * Vec3(c.local.x, c.local.y, c.z);
     const Vec3 v = V[1] + V[0] % r;
     double fn = c.fn;
@@ -61,7 +74,7 @@ void FrictionElement::for_each_contact(const State& state, Sink&& sink) const {
     const double dc = cs[2 * c.link], ds = cs[2 * c.link + 1];
     Vec2 f = friction_force(model_.polygon(c.link), law, {v[0], v[1]}, lc * dc - ls * ds,
                             ls * dc + lc * ds, fn);
-    sink(c, body, r, f, contact ? fn : 0.0);
+    sink(c, *body, r, f, contact ? fn : 0.0);
   }
 }
 

@@ -18,9 +18,13 @@ struct Simulator::State {
   SimTK::State state;
   SimTK::Matrix M;          // mass matrix (work space)
   SimTK::Vector qdot;       // contact mode: N(q) u (work space)
+  SimTK::Vector zero_udot, residual;  // inverse dynamics (work space)
   Eigen::MatrixXd A;        // M + h * implicit servo and friction terms
   Eigen::VectorXd rhs, du;
   Eigen::MatrixXd Jc;       // 2 x n contact point Jacobian (work space)
+  std::vector<int> columns; // its non-zero columns
+  std::vector<SimTK::Transform> X;    // per link pose (work space)
+  std::vector<SimTK::SpatialVec> V;   // per link velocity (work space)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   std::vector<Vec2> joint_world;  // joint axis locations (work space)
 };
@@ -32,6 +36,12 @@ Simulator::Simulator(const SimModel& model) : model_(&model), s_(std::make_uniqu
   s_->rhs.resize(m.nu);
   s_->du.resize(m.nu);
   s_->Jc.resize(2, m.nu);
+  s_->zero_udot.resize(m.nu);
+  s_->zero_udot = 0.0;
+  s_->residual.resize(m.nu);
+  s_->columns.reserve(m.nu);
+  s_->X.resize(model.link_count());
+  s_->V.resize(model.link_count());
   s_->lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m.nu);
   s_->joint_world.resize(model.joint_count());
   m.friction->set_orientations(s_->state, model.project().design.orientation);
@@ -102,23 +112,23 @@ void Simulator::step() {
     for (int j = 0; j < nj; ++j)
       servo[j] = slew(servo[j], targets_[j], model_->servo(j).max_speed, h);
   }
-  // 2. Explicit accelerations with every force (friction, servo) at (q, u).
-  m.system.realize(st, Stage::Acceleration);
-  const SimTK::Vector& udot = st.getUDot();
+  // 2. Every force (friction, servo, gravity) at (q, u). M udot is the
+  //    generalized applied force minus the inertial (Coriolis) force, which
+  //    inverse dynamics with udot = 0 returns (negated) in O(n) -- cheaper
+  //    than realizing accelerations.
+  m.system.realize(st, Stage::Dynamics);
   const SimTK::Vector& u0 = st.getU();
+  m.matter.calcResidualForceIgnoringConstraints(st, m.system.getMobilityForces(st, Stage::Dynamics),
+                                                m.system.getRigidBodyForces(st, Stage::Dynamics),
+                                                s_->zero_udot, s_->residual);
   // 3. Implicit servo terms: with tau(q + h u+, u+) linearized,
   //    (M + h (d + h k) P) du = h (M udot - h k u)  on the joint coordinates.
   m.matter.calcM(st, s_->M);
+  SQUAMA_ASSERT(s_->M.hasContiguousData(), "mass matrix storage");
   Eigen::MatrixXd& A = s_->A;
   Eigen::VectorXd& rhs = s_->rhs;
-  for (int r = 0; r < n; ++r) {
-    double acc = 0.0;
-    for (int c = 0; c < n; ++c) {
-      A(r, c) = s_->M(r, c);
-      acc += s_->M(r, c) * udot[c];
-    }
-    rhs[r] = acc;
-  }
+  A = Eigen::Map<const Eigen::MatrixXd>(s_->M.getContiguousScalarData(), n, n);
+  for (int r = 0; r < n; ++r) rhs[r] = -s_->residual[r];
   for (int j = 0; j < nj; ++j) {
     ServoTorque t = m.servo->torque(st, j);
     int k = m.joint_u[j];
@@ -166,39 +176,54 @@ void Simulator::add_implicit_friction(double h) {
   const SimModelImpl& m = model_->impl();
   const SimTK::State& st = s_->state;
   const Project& p = model_->project();
+  std::vector<SimTK::Transform>& X = s_->X;
+  std::vector<SimTK::SpatialVec>& V = s_->V;
+  for (int i = 0; i < model_->link_count(); ++i) {
+    const SimTK::MobilizedBody& b = m.matter.getMobilizedBody(m.link_body[i]);
+    X[i] = b.getBodyTransform(st);
+    V[i] = b.getBodyVelocity(st);
+  }
   for (int j = 0; j < model_->joint_count(); ++j) {
-    const SimTK::Transform& X = m.matter.getMobilizedBody(m.link_body[p.joints[j].child]).getBodyTransform(st);
-    SimTK::Vec3 a = X * SimTK::Vec3(p.joints[j].child_anchor.x, p.joints[j].child_anchor.y, 0);
+    SimTK::Vec3 a = X[p.joints[j].child] * SimTK::Vec3(p.joints[j].child_anchor.x, p.joints[j].child_anchor.y, 0);
     s_->joint_world[j] = {a[0], a[1]};
   }
   Eigen::MatrixXd& A = s_->A;
   Eigen::MatrixXd& Jc = s_->Jc;
   for (const ContactPoint& c : model_->contacts()) {
-    const SimTK::MobilizedBody& body = m.matter.getMobilizedBody(m.link_body[c.link]);
-    const SimTK::Transform& X = body.getBodyTransform(st);
-    SimTK::Vec3 pw = X * SimTK::Vec3(c.local.x, c.local.y, 0);
-    SimTK::Vec3 vw = body.findStationVelocityInGround(st, SimTK::Vec3(c.local.x, c.local.y, 0));
-    const double lc = X.R().x()[0], ls = X.R().x()[1];
+    const SimTK::Transform& Xl = X[c.link];
+    const SimTK::Vec3 r = Xl.R() * SimTK::Vec3(c.local.x, c.local.y, 0);
+    const SimTK::Vec3 pw = Xl.p() + r;
+    const SimTK::Vec3 vw = V[c.link][1] + V[c.link][0] % r;
+    const double lc = Xl.R().x()[0], ls = Xl.R().x()[1];
     Vec2 d = model_->impl().friction->orientation(st, c.link);
     Mat2 D = friction_force_jacobian(model_->polygon(c.link), model_->friction_law(), {vw[0], vw[1]},
                                      lc * d.x - ls * d.y, ls * d.x + lc * d.y, c.fn,
                                      JacobianPart::speed);
-    Jc.setZero();
+    // Only the root's three columns and the path's joints are non-zero.
+    std::vector<int>& cols = s_->columns;
+    cols.clear();
     int ru = m.root_u[c.link];
     int root = model_->topology().roots[model_->topology().body_of_link[c.link]];
-    const SimTK::Vec3& o = m.matter.getMobilizedBody(m.link_body[root]).getBodyOriginLocation(st);
+    const SimTK::Vec3& o = X[root].p();
     Jc(0, ru) = -(pw[1] - o[1]);
     Jc(1, ru) = pw[0] - o[0];
     Jc(0, ru + 1) = 1.0;
+    Jc(1, ru + 1) = 0.0;
+    Jc(0, ru + 2) = 0.0;
     Jc(1, ru + 2) = 1.0;
+    cols.insert(cols.end(), {ru, ru + 1, ru + 2});
     for (int j : m.joints_to_root[c.link]) {
       int k = m.joint_u[j];
       Jc(0, k) = -(pw[1] - s_->joint_world[j].y);
       Jc(1, k) = pw[0] - s_->joint_world[j].x;
+      cols.push_back(k);
     }
-    Eigen::Matrix2d De;
-    De << D.xx, D.xy, D.yx, D.yy;
-    A.noalias() -= h * (Jc.transpose() * De * Jc);
+    // A -= h Jc^T D Jc over the non-zero columns.
+    for (int a : cols) {
+      const double ax = D.xx * Jc(0, a) + D.xy * Jc(1, a);  // (D Jc)(:, a)
+      const double ay = D.yx * Jc(0, a) + D.yy * Jc(1, a);
+      for (int b : cols) A(b, a) -= h * (Jc(0, b) * ax + Jc(1, b) * ay);
+    }
   }
 }
 
