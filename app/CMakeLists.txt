@@ -14,7 +14,7 @@ file(GLOB SQUAMA_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*
 add_library(squama_gui STATIC ${SQUAMA_GUI_SOURCES})
 target_include_directories(squama_gui PUBLIC ${STB_INCLUDE_DIR} ${OSMESA_INCLUDE_DIR})
 target_link_libraries(squama_gui
-  PUBLIC squama_engine PkgConfig::IMGUI PkgConfig::GLFW OpenGL::GL GIF::GIF ${STB_LIBRARY} ${CMAKE_DL_LIBS}
+  PUBLIC squama_engine squama_fabrication PkgConfig::IMGUI PkgConfig::GLFW OpenGL::GL GIF::GIF ${STB_LIBRARY} ${CMAKE_DL_LIBS}
   PRIVATE squama_warnings)
 
 file(GLOB SQUAMA_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -15,7 +15,7 @@ void add_gui_command(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("gui", "Open the workbench window (project editor and views)");
-  cmd->add_option("project", o->project, "Project TOML file (a new one-link project when omitted)");
+  cmd->add_option("project", o->project, "Project TOML file, or a run folder to monitor (a new one-link project when omitted)");
   cmd->add_option("--scales", o->scales_dir, "Scale library directory (default: shipped scales/)");
   cmd->add_option("--width", o->window.width, "Window width")->check(CLI::Range(320, 8192));
   cmd->add_option("--height", o->window.height, "Window height")->check(CLI::Range(240, 8192));

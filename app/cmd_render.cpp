@@ -33,15 +33,13 @@ bool ends_with(const std::string& s, const std::string& tail) {
 }
 
 void render_sequence(const Options& o, const gui::ViewInputs& in, gui::OffscreenRenderer& r) {
-  if (!in.trajectory)
-    throw UserError("--frames needs a trajectory (--trajectory FILE, or a run directory with "
-                    "trajectory.csv) and --view simulation");
+  if (o.request.view != "simulation") throw UserError("--frames needs --view simulation");
+  gui::SimulationFrames frames(in);
   std::vector<gui::Image> images;
   const int n = o.frames;
   for (int i = 0; i < n; ++i) {
-    double t = in.trajectory->start() +
-               (n > 1 ? (in.trajectory->end() - in.trajectory->start()) * i / (n - 1) : 0.0);
-    images.push_back(r.render(gui::simulation_scene(in, t)));
+    double t = frames.start() + (n > 1 ? (frames.end() - frames.start()) * i / (n - 1) : 0.0);
+    images.push_back(r.render(frames.at(t)));
   }
   if (ends_with(o.out, ".gif")) {
     gui::write_gif(images, std::max(1, static_cast<int>(std::lround(100.0 / o.fps))), o.out);
@@ -59,23 +57,28 @@ void add_render_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "render", "Render a view offscreen to PNG (or a frame sequence / animated GIF)");
   gui::ViewRequest& q = o->request;
-  cmd->add_option("source", q.source, "Project TOML file, or a run directory (DIR/project.toml)")
+  cmd->add_option("source", q.source,
+                  "Project TOML file, a run directory (DIR/project.toml, trajectory.csv, curves.csv, "
+                  "design_history.csv) or a fabricate output directory")
       ->required();
-  cmd->add_option("--view", q.view, "friction | topology | simulation | curves")
+  cmd->add_option("--view", q.view, gui::kViewNames)
       ->required()
-      ->check(CLI::IsMember({"friction", "topology", "simulation", "curves"}));
+      ->check(CLI::IsMember({"friction", "topology", "simulation", "curves", "history", "fabrication"}));
   cmd->add_option("--out", o->out, "Output PNG file; with --frames: a directory or a .gif file")
       ->required();
   cmd->add_option("--design", q.design_file, "Design file (orientation_deg = [...], TOML or JSON)");
-  cmd->add_option("--time", q.time, "Time in the trajectory, s (simulation view)");
+  cmd->add_option("--time", q.time,
+                  "Simulation view: time in the trajectory, s; without a trajectory the project's gait is "
+                  "simulated up to it (with --frames: the sequence's end)");
   cmd->add_option("--trajectory", q.trajectory_file,
                   "Trajectory CSV (t, <link>_x, <link>_y, <link>_theta); default RUN/trajectory.csv");
-  cmd->add_option("--csv", q.csv_file, "CSV file for the curves view (header row; first column = x)");
+  cmd->add_option("--csv", q.csv_file, "CSV for the curves / history views (header row; first column = x); "
+                  "default RUN/curves.csv, RUN/design_history.csv");
   cmd->add_option("--link", q.link, "Friction view: only this link");
   cmd->add_option("--scales", q.scales_dir, "Scale library directory (default: shipped scales/)");
   cmd->add_option("--width", o->width, "Image width, pixels")->check(CLI::Range(16, 8192));
   cmd->add_option("--height", o->height, "Image height, pixels")->check(CLI::Range(16, 8192));
-  cmd->add_option("--frames", o->frames, "Render N frames evenly over the trajectory")
+  cmd->add_option("--frames", o->frames, "Render N frames evenly over the trajectory (or over a live simulation)")
       ->check(CLI::Range(1, 10000));
   cmd->add_option("--fps", o->fps, "Frames per second of an animated GIF")->check(CLI::Range(0.5, 100.0));
   cmd->callback([o] {

@@ -133,10 +133,9 @@ FabricationResult fabricate(const Project& project, const ScaleLibrary& scales,
   for (const Joint& j : project.joints)
     r.bom.servos.push_back({j.name, project.links[j.parent].name, project.links[j.child].name, j.servo_id});
 
-  const std::vector<NamedMesh> assembly =
-      assembly_meshes({&project, &r.layouts, &chassis_m, &link_scale, &servo});
-  for (const NamedMesh& m : assembly) require_solid(m.mesh, "assembly part '" + m.name + "'");
-  r.files.emplace_back("assembly.3mf", three_mf_bytes(assembly));
+  r.assembly = assembly_meshes({&project, &r.layouts, &chassis_m, &link_scale, &servo});
+  for (const NamedMesh& m : r.assembly) require_solid(m.mesh, "assembly part '" + m.name + "'");
+  r.files.emplace_back("assembly.3mf", three_mf_bytes(r.assembly));
   r.files.emplace_back("bom.json", bom_json(r.bom));
   r.files.emplace_back("bom.md", bom_markdown(r.bom));
   r.total_seconds = seconds_since(t_all);

@@ -12,6 +12,7 @@
 #include "engine/scale/scale_library.h"
 #include "fabrication/bill_of_materials.h"
 #include "fabrication/chassis_layout.h"
+#include "fabrication/mesh_io.h"
 #include "fabrication/tri_mesh.h"
 
 namespace squama::fab {
@@ -26,6 +27,7 @@ struct FabricationResult {
   BillOfMaterials bom;
   std::vector<ChassisLayout> layouts;  // per link
   std::vector<TriMesh> chassis_mm;     // per link, exactly as written
+  std::vector<NamedMesh> assembly;     // the assembly.3mf parts, mm
   std::vector<LinkTiming> timing;
   double total_seconds = 0.0;
 };

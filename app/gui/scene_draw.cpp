@@ -69,6 +69,13 @@ void draw_scene(ImDrawList& list, const scene::Scene& s, const scene::View& view
   list.AddRectFilled(origin, end, to_imgui(s.background));
   Mapper map{view, origin};
   for (const auto& l : s.polylines) draw_polyline(list, l, map);
+  if (!s.triangles.empty()) {
+    // 3 vertices per facet (no AA fringe): keeps big meshes within 16-bit indices.
+    const ImDrawListFlags flags = list.Flags;
+    list.Flags &= ~ImDrawListFlags_AntiAliasedFill;
+    for (const auto& t : s.triangles) list.AddTriangleFilled(map(t.a), map(t.b), map(t.c), to_imgui(t.fill));
+    list.Flags = flags;
+  }
   for (const auto& b : s.boxes) draw_box(list, b, map);
   for (const auto& c : s.circles) {
     float r = static_cast<float>(c.radius * view.scale);

@@ -9,18 +9,53 @@
 #include "engine/io/did_you_mean.h"
 #include "engine/io/project_reader.h"
 #include "engine/model/rest_pose.h"
-#include "engine/scene/curves_scene.h"
+#include "engine/io/run_folder.h"
+#include "engine/scene/run_scenes.h"
 #include "engine/scene/friction_chart.h"
+#include "engine/scene/live_scene.h"
 #include "engine/scene/robot_scene.h"
 #include "engine/scene/topology_scene.h"
+#include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
+#include "fabrication/fabrication_preview.h"
 
 namespace squama::gui {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+bool needs_project(const std::string& view) { return view != "curves" && view != "history"; }
+
+// The CSV a chart view plots: --csv, else the run directory's file.
+CsvTable chart_csv(const ViewRequest& q) {
+  std::string file = q.csv_file;
+  if (file.empty()) {
+    const std::string name = q.view == "curves" ? "curves.csv" : "design_history.csv";
+    if (!fs::is_directory(q.source))
+      throw UserError(fmt::format("--view {} needs --csv FILE (or a run directory holding {})", q.view, name));
+    file = (fs::path(q.source) / name).string();
+    if (!fs::exists(file)) throw UserError(fmt::format("{}: no {} in this run directory (give --csv FILE)", q.source, name));
+  }
+  return parse_growing_csv(read_file(file), file);
+}
+
+bool is_fabrication_dir(const fs::path& dir) {
+  return fs::is_directory(dir) && (fs::exists(dir / "assembly.3mf") || fs::is_directory(dir / "stl"));
+}
+
+}  // namespace
+
 ViewInputs load_view_inputs(const ViewRequest& q) {
-  ViewInputs in{q, ScaleLibrary::load(scales_dir_or_default(q.scales_dir)), {}, {}, {}};
+  ViewInputs in{q, ScaleLibrary::load(scales_dir_or_default(q.scales_dir)), {}, {}, {}, {}};
+  if (!needs_project(q.view)) {
+    in.csv = chart_csv(q);
+    return in;
+  }
+  if (q.view == "fabrication" && is_fabrication_dir(q.source)) {
+    in.meshes = fab::read_fabrication_dir(q.source);
+    return in;
+  }
   fs::path project_file = q.source;
   std::string trajectory = q.trajectory_file;
   if (fs::is_directory(project_file)) {
@@ -35,10 +70,7 @@ ViewInputs load_view_inputs(const ViewRequest& q) {
   if (!q.design_file.empty())
     in.project.design.orientation = read_design_file(q.design_file, in.project);
   if (!trajectory.empty()) in.trajectory = trajectory_from_csv(read_csv(trajectory), in.project);
-  if (q.view == "curves") {
-    if (q.csv_file.empty()) throw UserError("--view curves needs --csv FILE");
-    in.csv = read_csv(q.csv_file);
-  }
+  if (q.view == "fabrication") in.meshes = fab::generate_assembly(in.project, in.scales);
   if (!q.link.empty() && in.project.link_index(q.link) < 0) {
     std::vector<std::string> names;
     for (const auto& l : in.project.links) names.push_back(l.name);
@@ -48,16 +80,41 @@ ViewInputs load_view_inputs(const ViewRequest& q) {
   return in;
 }
 
-scene::Scene simulation_scene(const ViewInputs& in, double t) {
-  const Project& p = in.project;
+SimulationFrames::SimulationFrames(const ViewInputs& in) : in_(in) {
+  if (in.trajectory) return;
+  model_ = std::make_unique<SimModel>(in.project, in.scales);
+  run_ = std::make_unique<LiveRun>(*model_);
+}
+
+SimulationFrames::~SimulationFrames() = default;
+
+double SimulationFrames::start() const { return in_.trajectory ? in_.trajectory->start() : 0.0; }
+
+double SimulationFrames::end() const {
+  if (in_.trajectory) return in_.trajectory->end();
+  return in_.request.time.value_or(in_.project.sim.duration);
+}
+
+scene::Scene SimulationFrames::at(double t) {
+  const Project& p = in_.project;
   scene::RobotOverlay overlay;
-  if (!in.trajectory) {
-    overlay.title = p.name + " at rest";
-    return scene::scene_from_poses(p, rest_poses(p), overlay);
+  if (in_.trajectory) {
+    overlay.title = fmt::format("{}  t = {:.2f} s", p.name, t);
+    overlay.traces.push_back(in_.trajectory->path(0));
+    return scene::scene_from_poses(p, in_.trajectory->at(t), overlay);
   }
-  overlay.title = fmt::format("{}  t = {:.2f} s", p.name, t);
-  overlay.traces.push_back(in.trajectory->path(0));
-  return scene::scene_from_poses(p, in.trajectory->at(t), overlay);
+  scene::Scene s = scene::live_scene_at(*run_, t);
+  if (!run_->error().empty()) throw UserError(fmt::format("{}: simulating to t = {} s: {}", p.source_file, t, run_->error()));
+  return s;
+}
+
+scene::Scene simulation_scene(const ViewInputs& in, double t) {
+  if (!in.trajectory && t <= 0) {
+    scene::RobotOverlay overlay;
+    overlay.title = in.project.name + " at rest";
+    return scene::scene_from_poses(in.project, rest_poses(in.project), overlay);
+  }
+  return SimulationFrames(in).at(t);
 }
 
 scene::Scene view_scene(const ViewInputs& in) {
@@ -67,11 +124,12 @@ scene::Scene view_scene(const ViewInputs& in) {
   if (view == "topology") return scene::topology_scene(in.project);
   if (view == "simulation")
     return simulation_scene(in, in.request.time.value_or(in.trajectory ? in.trajectory->start() : 0.0));
-  if (view == "curves") {
-    const CsvTable& t = *in.csv;
-    return scene::curves_scene(t, 0, scene::numeric_columns_except(t, 0), in.request.csv_file);
-  }
-  throw UserError(fmt::format("unknown view '{}' (views: friction, topology, simulation, curves)", view));
+  if (view == "curves") return scene::run_curves_scene(*in.csv);
+  if (view == "history") return scene::design_history_scene(*in.csv);
+  if (view == "fabrication")
+    return scene::orbit_scene(fab::preview_parts(in.meshes), {},
+                              in.project.name.empty() ? in.request.source : in.project.name + " (fabricated parts)");
+  throw UserError(fmt::format("unknown view '{}' (views: {})", view, kViewNames));
 }
 
 }  // namespace squama::gui

@@ -3,6 +3,7 @@
 // optional design file, trajectory and CSV; and the scene of each view.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -11,12 +12,17 @@
 #include "engine/model/project.h"
 #include "engine/scale/scale_library.h"
 #include "engine/scene/scene.h"
+#include "engine/sim/sim_model.h"
+#include "engine/task/live_run.h"
+#include "fabrication/mesh_io.h"
 
 namespace squama::gui {
 
+inline constexpr const char* kViewNames = "friction, topology, simulation, curves, history, fabrication";
+
 struct ViewRequest {
   std::string source;  // project file or run directory
-  std::string view;    // friction | topology | simulation | curves
+  std::string view;    // one of kViewNames
   std::string design_file;
   std::string trajectory_file;
   std::string csv_file;
@@ -31,14 +37,34 @@ struct ViewInputs {
   Project project;
   std::optional<Trajectory> trajectory;
   std::optional<CsvTable> csv;
+  std::vector<fab::NamedMesh> meshes;  // fabrication view, mm
 };
 
 // Reads and validates everything the view needs; UserError (file:line) otherwise.
 ViewInputs load_view_inputs(const ViewRequest& request);
 
-// The robot at time t of the trajectory (its first link's path drawn), or
-// at rest when there is no trajectory.
+// The robot at time t of the trajectory (its first link's path drawn).
+// Without a trajectory the project's gait is simulated up to t (COM path and
+// friction arrows drawn); t <= 0 shows the rest pose.
 scene::Scene simulation_scene(const ViewInputs& in, double t);
+
+// Frames at increasing times: from the trajectory, or from one live
+// simulation of the project that each call carries forward.
+class SimulationFrames {
+ public:
+  explicit SimulationFrames(const ViewInputs& in);
+  ~SimulationFrames();
+  double start() const;
+  // The default span of a sequence: the trajectory's end, or --time, or the
+  // project's simulation.duration.
+  double end() const;
+  scene::Scene at(double t);
+
+ private:
+  const ViewInputs& in_;
+  std::unique_ptr<SimModel> model_;
+  std::unique_ptr<LiveRun> run_;
+};
 
 // The scene of request.view.
 scene::Scene view_scene(const ViewInputs& in);

@@ -3,32 +3,22 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <filesystem>
+
+#include "app/gui/view_panel.h"
+
 #include "engine/edit/project_edit.h"
 #include "engine/edit/project_validation.h"
 #include "engine/io/data_dir.h"
 #include "engine/io/project_reader.h"
 #include "engine/io/project_writer.h"
-#include "engine/model/rest_pose.h"
 #include "engine/scene/friction_chart.h"
-#include "engine/scene/robot_scene.h"
 #include "engine/scene/topology_scene.h"
 #include "engine/util/user_error.h"
 
 namespace squama::gui {
 
 namespace {
-
-// Draws the scene `build` makes, or the reason it cannot be built.
-template <class Build>
-void view_panel(const char* id, CanvasState& canvas, Build build) {
-  try {
-    scene::Scene s = build();
-    ImGui::TextDisabled("drag: pan, wheel: zoom, double-click: fit");
-    scene_canvas(id, s, canvas);
-  } catch (const UserError& e) {
-    ImGui::TextWrapped("cannot draw this view: %s", e.what());
-  }
-}
 
 void friction_panel(Workbench& wb) {
   const Project& p = wb.project;
@@ -85,6 +75,16 @@ Workbench open_workbench(const std::string& project_file, const std::string& sca
     wb.project.name = "untitled";
     edit::add_link(wb.project, wb.scales.ids().front());
     wb.save_path = "untitled.toml";
+  } else if (std::filesystem::is_directory(project_file)) {
+    open_run(wb.run, project_file);
+    const std::filesystem::path inner = wb.run.folder->project_file();
+    if (wb.run.folder->has_project()) {
+      wb.project = read_project(inner.string(), wb.scales);
+    } else {
+      wb.project.name = "untitled";
+      edit::add_link(wb.project, wb.scales.ids().front());
+    }
+    wb.save_path = inner.string();
   } else {
     wb.project = read_project(project_file, wb.scales);
     wb.save_path = project_file;
@@ -128,12 +128,15 @@ void draw_workbench(Workbench& wb) {
   ImGui::BeginChild("views", {0, 0}, true);
   if (ImGui::BeginTabBar("view tabs")) {
     if (ImGui::BeginTabItem("Simulation")) {
-      ImGui::TextDisabled("rest pose (the live simulation comes later)");
-      view_panel("##simulation", wb.simulation_canvas, [&] {
-        scene::RobotOverlay overlay;
-        overlay.title = wb.project.name + " at rest";
-        return scene::scene_from_poses(wb.project, rest_poses(wb.project), overlay);
-      });
+      simulation_panel(wb.simulation, wb.project, wb.scales, wb.error.empty());
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Run")) {
+      run_panel(wb.run);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Fabrication")) {
+      fabrication_panel(wb.fabrication, wb.project, wb.scales, wb.error.empty());
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Friction")) {

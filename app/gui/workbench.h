@@ -5,7 +5,10 @@
 
 #include <string>
 
+#include "app/gui/fabrication_panel.h"
+#include "app/gui/run_panel.h"
 #include "app/gui/scene_canvas.h"
+#include "app/gui/simulation_panel.h"
 #include "engine/model/project.h"
 #include "engine/scale/scale_library.h"
 
@@ -21,11 +24,15 @@ struct Workbench {
   std::string error;       // "" = valid (the message `squama check` would print)
   std::string status;      // result of the last save
   int friction_link = -1;  // -1 = every link
-  CanvasState friction_canvas, topology_canvas, simulation_canvas;
+  CanvasState friction_canvas, topology_canvas;
+  LiveSimulation simulation;
+  RunMonitor run;
+  FabricationPreview fabrication;
 };
 
-// Loads `project_file` (a new one-link project when empty). UserError for a
-// bad file, as `squama check` reports it.
+// Loads `project_file` (a new one-link project when empty). A directory is a
+// run folder: the run monitor watches it and its project.toml, if any, is
+// loaded. UserError for a bad file, as `squama check` reports it.
 Workbench open_workbench(const std::string& project_file, const std::string& scales_dir);
 
 // Re-runs validation when the project changed since the last run.

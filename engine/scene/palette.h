@@ -21,6 +21,9 @@ inline constexpr Color effective_profile{30, 150, 70, 255};
 inline constexpr Color limit_set{60, 90, 210, 255};
 inline constexpr Color limit_set_fill{60, 90, 210, 40};
 inline constexpr Color node_fill{70, 130, 200, 255};
+inline constexpr Color chassis{235, 150, 60, 255};
+inline constexpr Color scale_part{170, 175, 185, 255};
+inline constexpr Color servo{70, 70, 80, 255};
 
 // Distinct line colours for charts with several series.
 Color series(int i);

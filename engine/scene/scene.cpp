@@ -20,6 +20,8 @@ Extent bounds_of(const Scene& s) {
   };
   for (const auto& l : s.polylines)
     for (Vec2 p : l.points) add(p);
+  for (const auto& t : s.triangles)
+    for (Vec2 p : {t.a, t.b, t.c}) add(p);
   for (const auto& b : s.boxes)
     for (double sx : {-1.0, 1.0})
       for (double sy : {-1.0, 1.0})
@@ -40,6 +42,12 @@ void append(Scene& dst, const Scene& src, Vec2 offset) {
   for (auto l : src.polylines) {
     for (Vec2& p : l.points) p = p + offset;
     dst.polylines.push_back(std::move(l));
+  }
+  for (auto t : src.triangles) {
+    t.a = t.a + offset;
+    t.b = t.b + offset;
+    t.c = t.c + offset;
+    dst.triangles.push_back(t);
   }
   for (auto b : src.boxes) {
     b.center = b.center + offset;

@@ -3,9 +3,9 @@
 // one code path, windowed or offscreen. Line widths and text sizes are in
 // pixels so they stay readable at any zoom.
 //
-// Draw order is fixed by kind: polylines, boxes, circles, arrows, labels
-// (each kind in insertion order), so traces and grids sit under bodies and
-// text is always on top.
+// Draw order is fixed by kind: polylines, triangles, boxes, circles, arrows,
+// labels (each kind in insertion order), so traces and grids sit under
+// bodies and text is always on top.
 #pragma once
 
 #include <cstdint>
@@ -37,6 +37,13 @@ struct Polyline {
   float width_px = 1.5f;
   bool closed = false;
   Color fill{0, 0, 0, 0};  // alpha > 0: filled (the polygon must be convex)
+};
+
+// A flat-filled triangle without outline or anti-aliasing: the facets of a
+// projected 3D mesh (orbit_scene.h), which painter's order already sorts.
+struct Triangle {
+  Vec2 a, b, c;
+  Color fill;
 };
 
 struct Arrow {
@@ -77,6 +84,7 @@ struct Scene {
   Color background{250, 250, 247, 255};
   Extent extent;
   std::vector<Polyline> polylines;
+  std::vector<Triangle> triangles;
   std::vector<Box> boxes;
   std::vector<Circle> circles;
   std::vector<Arrow> arrows;

@@ -1,13 +1,9 @@
 // `squama render` draws real pictures: read the PNGs back and find the robot,
 // the chart lines and the graph nodes where the scene puts them.
-#include <stb_image.h>
-
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <fstream>
-#include <memory>
-#include <set>
 
 #include "engine/io/project_reader.h"
 #include "engine/model/rest_pose.h"
@@ -18,6 +14,7 @@
 #include "engine/scene/robot_scene.h"
 #include "engine/scene/topology_scene.h"
 #include "engine/scene/view.h"
+#include "png_probe.h"
 #include "test_paths.h"
 
 using namespace squama;
@@ -25,36 +22,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Png {
-  int width = 0, height = 0;
-  std::unique_ptr<unsigned char, void (*)(void*)> data{nullptr, stbi_image_free};
-  bool near(Vec2 at, scene::Color c, int radius = 3, int tolerance = 40) const {
-    for (int dy = -radius; dy <= radius; ++dy)
-      for (int dx = -radius; dx <= radius; ++dx) {
-        int x = static_cast<int>(std::lround(at.x)) + dx, y = static_cast<int>(std::lround(at.y)) + dy;
-        if (x < 0 || y < 0 || x >= width || y >= height) continue;
-        const unsigned char* p = data.get() + 4 * (static_cast<size_t>(y) * width + x);
-        if (std::abs(p[0] - c.r) + std::abs(p[1] - c.g) + std::abs(p[2] - c.b) <= tolerance) return true;
-      }
-    return false;
-  }
-  size_t distinct_colours() const {
-    std::set<unsigned> seen;
-    for (int i = 0; i < width * height; ++i) {
-      const unsigned char* p = data.get() + 4 * i;
-      seen.insert((p[0] << 16) | (p[1] << 8) | p[2]);
-    }
-    return seen.size();
-  }
-};
-
-Png load_png(const fs::path& file) {
-  Png png;
-  int channels = 0;
-  png.data.reset(stbi_load(file.c_str(), &png.width, &png.height, &channels, 4));
-  REQUIRE(png.data);
-  return png;
-}
+using test::load_png;
+using test::Png;
 
 const ScaleLibrary& library() {
   static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
@@ -163,5 +132,5 @@ TEST_CASE("render: bad views and missing inputs are user errors") {
   auto r = test::run_squama("render '" + kProject + "' --view curves --out /tmp/x.png");
   CHECK(r.exit_code == 2);
   CHECK(r.output.find("--csv") != std::string::npos);
-  CHECK(test::run_squama("render '" + kProject + "' --view simulation --frames 3 --out /tmp/squama_x").exit_code == 2);
+  CHECK(test::run_squama("render '" + kProject + "' --view friction --frames 3 --out /tmp/squama_x").exit_code == 2);
 }

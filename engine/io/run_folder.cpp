@@ -1,0 +1,98 @@
+#include "engine/io/run_folder.h"
+
+#include "engine/io/json_file.h"
+#include "engine/util/atomic_file.h"
+#include "engine/util/user_error.h"
+
+namespace squama {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool refresh_csv(RunCsv& c) {
+  if (!c.file.changed()) return false;
+  if (!c.file.exists()) {
+    c.table.reset();
+    c.error.clear();
+    return true;
+  }
+  try {
+    c.table = parse_growing_csv(read_file(c.file.path()), c.file.path().string());
+    c.error.clear();
+  } catch (const UserError& e) {
+    c.error = e.what();
+  }
+  return true;
+}
+
+bool refresh_json(RunJson& j) {
+  if (!j.file.changed()) return false;
+  if (!j.file.exists()) {
+    j.text.clear();
+    j.error.clear();
+    return true;
+  }
+  try {
+    j.text = parse_json_text(j.file.path().string(), read_file(j.file.path())).dump(2);
+    j.error.clear();
+  } catch (const UserError& e) {
+    j.error = e.what();
+  }
+  return true;
+}
+
+}  // namespace
+
+CsvTable parse_growing_csv(const std::string& text, const std::string& file) {
+  const size_t end = text.rfind('\n');
+  return parse_csv(end == std::string::npos ? text : text.substr(0, end + 1), file);
+}
+
+std::vector<int> orientation_columns(const CsvTable& t) {
+  std::vector<int> out;
+  for (int c = 0; c < static_cast<int>(t.columns.size()); ++c) {
+    const std::string& n = t.columns[c];
+    if (n.size() > 4 && n.compare(n.size() - 4, 4, "_deg") == 0) out.push_back(c);
+  }
+  return out;
+}
+
+RunFolder::RunFolder(fs::path dir) : dir_(std::move(dir)) {
+  curves.file = WatchedFile(dir_ / "curves.csv");
+  history.file = WatchedFile(dir_ / "design_history.csv");
+  summary.file = WatchedFile(dir_ / "summary.json");
+  eval.file = WatchedFile(dir_ / "eval.json");
+}
+
+bool RunFolder::has_project() const {
+  std::error_code ec;
+  return fs::is_regular_file(project_file(), ec);
+}
+
+bool RunFolder::refresh() {
+  bool any = refresh_csv(curves);
+  any = refresh_csv(history) || any;
+  any = refresh_json(summary) || any;
+  any = refresh_json(eval) || any;
+  return any;
+}
+
+std::vector<std::string> RunFolder::problems() const {
+  std::vector<std::string> out;
+  for (const RunCsv* c : {&curves, &history})
+    if (!c->error.empty()) out.push_back(c->error);
+  for (const RunJson* j : {&summary, &eval})
+    if (!j->error.empty()) out.push_back(j->error);
+  return out;
+}
+
+std::vector<std::string> RunFolder::missing() const {
+  std::vector<std::string> out;
+  if (!has_project()) out.push_back("project.toml");
+  for (const WatchedFile* f : {&curves.file, &history.file, &summary.file, &eval.file})
+    if (!f->exists()) out.push_back(f->path().filename().string());
+  return out;
+}
+
+}  // namespace squama

@@ -1,0 +1,49 @@
+#include "engine/scene/live_scene.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "engine/scene/robot_scene.h"
+
+namespace squama::scene {
+
+namespace {
+constexpr double kGravity = 9.81;
+constexpr int kContactsPerLink = 2;  // planar_contact_points(): two stations per link
+}  // namespace
+
+double force_arrow_scale(const Project& p) {
+  if (p.links.empty()) return 0.05;
+  double length = 0.0, mass = 0.0;
+  for (const Link& l : p.links) {
+    length += l.length;
+    mass += l.mass;
+  }
+  const double n = static_cast<double>(p.links.size());
+  const double weight_per_contact = mass / n * kGravity / kContactsPerLink;
+  return weight_per_contact > 0 ? 0.4 * (length / n) / weight_per_contact : 0.05;
+}
+
+Scene live_frame_scene(const Project& p, const LiveFrame& f, const std::vector<Vec2>& com_trace) {
+  RobotOverlay overlay;
+  overlay.title = fmt::format("{}  t = {:.2f} s", p.name, f.t);
+  overlay.traces.push_back(com_trace);
+  overlay.metres_per_newton = force_arrow_scale(p);
+  for (const ContactForce& c : f.forces) overlay.forces.push_back({c.at, c.force});
+  overlay.targets = f.targets;
+  return scene_from_poses(p, f.links, overlay);
+}
+
+Scene live_run_scene(const LiveRun& run) {
+  return live_frame_scene(run.model().project(), run.current(), run.com_trace());
+}
+
+Scene live_scene_at(LiveRun& run, double t, double min_period) {
+  const double period = std::max(min_period, t / 2000.0);
+  for (double next = run.sim_time() + period; next < t; next += period) run.simulate_to(next);
+  run.simulate_to(t);
+  return live_run_scene(run);
+}
+
+}  // namespace squama::scene

@@ -1,0 +1,28 @@
+// The simulation view of one live frame: the robot at the frame's link
+// poses, the COM path so far, a friction arrow at every contact point and
+// the task's targets.
+#pragma once
+
+#include <vector>
+
+#include "engine/model/project.h"
+#include "engine/scene/scene.h"
+#include "engine/task/live_run.h"
+
+namespace squama::scene {
+
+// Arrow length per newton chosen so that a contact's full weight (mu = 1)
+// draws as 40% of the mean link length.
+double force_arrow_scale(const Project& project);
+
+Scene live_frame_scene(const Project& project, const LiveFrame& frame, const std::vector<Vec2>& com_trace);
+
+// The shown frame of `run` with its COM trace.
+Scene live_run_scene(const LiveRun& run);
+
+// Simulates `run` forward to time t [s], recording a frame every
+// max(min_period, t / 2000) s so the COM trace is smooth, and returns the
+// scene at t (at the newest frame when t is already past).
+Scene live_scene_at(LiveRun& run, double t, double min_period = 0.01);
+
+}  // namespace squama::scene

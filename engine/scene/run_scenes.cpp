@@ -1,0 +1,49 @@
+#include "engine/scene/run_scenes.h"
+
+#include <cmath>
+
+#include "engine/io/run_folder.h"
+#include "engine/scene/curves_scene.h"
+#include "engine/util/user_error.h"
+
+namespace squama::scene {
+
+namespace {
+
+bool has_data(const CsvTable& t, int c) {
+  for (const auto& row : t.rows)
+    if (std::isfinite(row[c])) return true;
+  return false;
+}
+
+}  // namespace
+
+Scene run_curves_scene(const CsvTable& t, const std::string& title) {
+  return curves_scene(t, 0, numeric_columns_except(t, 0), title);
+}
+
+Scene design_history_scene(const CsvTable& t, const std::string& title) {
+  const int x = t.column("iteration") >= 0 ? t.column("iteration") : 0;
+  struct Chart {
+    std::string title;
+    std::vector<int> columns;
+  };
+  std::vector<Chart> charts = {{"orientation (deg)", orientation_columns(t)},
+                               {"score", {t.column("score")}},
+                               {"trust-region side length", {t.column("tr_length")}}};
+  Scene out;
+  out.title = title.empty() ? t.file : title;
+  int placed = 0;
+  for (Chart& c : charts) {
+    std::erase_if(c.columns, [&](int col) { return col < 0 || col == x || !has_data(t, col); });
+    if (c.columns.empty()) continue;
+    Scene s = curves_scene(t, x, c.columns, placed == 0 ? out.title + ": " + c.title : c.title);
+    append(out, s, {0.0, -kChartStride * placed});
+    ++placed;
+  }
+  if (placed == 0)
+    throw UserError(t.file + ": no design history to plot (expected columns iteration, score, <link>_deg..., tr_length)");
+  return out;
+}
+
+}  // namespace squama::scene

@@ -1,0 +1,98 @@
+#include "fabrication/fabrication_preview.h"
+
+#include <algorithm>
+
+#include "engine/io/json_file.h"
+#include "engine/scene/palette.h"
+#include "engine/util/atomic_file.h"
+#include "engine/util/user_error.h"
+#include "fabrication/fabricate.h"
+
+namespace squama::fab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+constexpr double kGapMm = 10.0;  // between loose parts laid out side by side
+
+// assimp's 3MF round trip drops object names; fabricate() writes the assembly
+// in bom.json order (per link: chassis, then its scales; then one servo per
+// joint), so the names are restored from there. False when the counts differ.
+bool name_from_bom(std::vector<NamedMesh>& parts, const fs::path& bom_file) {
+  std::error_code ec;
+  if (!fs::exists(bom_file, ec)) return false;
+  const nlohmann::json bom = parse_json_text(bom_file.string(), read_file(bom_file));
+  std::vector<std::string> names;
+  for (const auto& l : bom.value("links", nlohmann::json::array())) {
+    const std::string link = l.value("name", "");
+    names.push_back(link + "_chassis");
+    for (int s = 1; s <= l.value("slots", 0); ++s) names.push_back(link + "_scale_" + std::to_string(s));
+  }
+  for (const auto& j : bom.value("servos", nlohmann::json::array())) names.push_back("servo_" + j.value("joint", ""));
+  if (names.size() != parts.size()) return false;
+  for (size_t i = 0; i < parts.size(); ++i) parts[i].name = names[i];
+  return true;
+}
+
+}  // namespace
+
+PartKind part_kind(const std::string& name) {
+  if (ends_with(name, "_chassis")) return PartKind::chassis;
+  if (name.find("_scale_") != std::string::npos) return PartKind::scale;
+  if (name.rfind("servo_", 0) == 0) return PartKind::servo;
+  return PartKind::other;
+}
+
+scene::Color part_color(PartKind kind) {
+  switch (kind) {
+    case PartKind::chassis: return scene::palette::chassis;
+    case PartKind::scale: return scene::palette::scale_part;
+    case PartKind::servo: return scene::palette::servo;
+    case PartKind::other: break;
+  }
+  return scene::palette::scale_part;
+}
+
+std::vector<NamedMesh> read_fabrication_dir(const fs::path& dir) {
+  if (fs::exists(dir / "assembly.3mf")) {
+    std::vector<NamedMesh> parts = read_mesh_file(dir / "assembly.3mf");
+    if (name_from_bom(parts, dir / "bom.json")) return parts;
+  }
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir / "stl", ec))
+    if (e.path().extension() == ".stl") files.push_back(e.path());
+  if (files.empty())
+    throw UserError(dir.string() + ": not a fabricate output directory (no assembly.3mf, no stl/*.stl)");
+  std::sort(files.begin(), files.end());
+  std::vector<NamedMesh> out;
+  double x = 0.0;
+  for (const fs::path& f : files) {
+    for (NamedMesh& m : read_mesh_file(f)) {
+      m.name = f.stem().string();
+      const Box3 b = bounding_box(m.mesh);
+      m.mesh = transformed(m.mesh, 0.0, {x - b.min[0], -0.5 * (b.min[1] + b.max[1]), -b.min[2]});
+      x += b.max[0] - b.min[0] + kGapMm;
+      out.push_back(std::move(m));
+    }
+  }
+  return out;
+}
+
+std::vector<NamedMesh> generate_assembly(const Project& project, const ScaleLibrary& scales) {
+  return fabricate(project, scales, project.design.orientation, ChassisParams{}).assembly;
+}
+
+std::vector<scene::MeshPart> preview_parts(const std::vector<NamedMesh>& meshes) {
+  std::vector<scene::MeshPart> out;
+  out.reserve(meshes.size());
+  for (const NamedMesh& m : meshes) out.push_back({m.mesh.vertices, m.mesh.triangles, part_color(part_kind(m.name))});
+  return out;
+}
+
+}  // namespace squama::fab

@@ -1,0 +1,32 @@
+// The parts to show in a fabrication preview, coloured by kind, from a
+// `squama fabricate` output directory or generated in memory from a project.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/model/project.h"
+#include "engine/scale/scale_library.h"
+#include "engine/scene/orbit_scene.h"
+#include "fabrication/mesh_io.h"
+
+namespace squama::fab {
+
+enum class PartKind { chassis, scale, servo, other };
+
+// By the names fabricate() gives: "<link>_chassis", "<link>_scale_<n>", "servo_<joint>".
+PartKind part_kind(const std::string& name);
+scene::Color part_color(PartKind kind);
+
+// Reads a fabricate output directory: assembly.3mf with part names from
+// bom.json, else every stl/*.stl laid out along +x. UserError naming the
+// directory when it holds neither.
+std::vector<NamedMesh> read_fabrication_dir(const std::filesystem::path& dir);
+
+// Runs fabricate() on the project's design and returns its assembly (mm).
+std::vector<NamedMesh> generate_assembly(const Project& project, const ScaleLibrary& scales);
+
+std::vector<scene::MeshPart> preview_parts(const std::vector<NamedMesh>& meshes);
+
+}  // namespace squama::fab

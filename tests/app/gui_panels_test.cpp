@@ -1,0 +1,92 @@
+// The workbench's live panels draw offscreen: the simulation plays and
+// scrubs, the run monitor plots a run folder and notices new rows, the
+// fabrication tab shows generated parts.
+#include <imgui.h>
+
+#include <catch2/catch.hpp>
+
+#include "app/gui/offscreen_renderer.h"
+#include "app/gui/workbench.h"
+#include "engine/scene/palette.h"
+#include "engine/util/atomic_file.h"
+#include "test_paths.h"
+
+using namespace squama;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kScales = (test::source_dir() / "scales").string();
+
+size_t count_near(const gui::Image& img, scene::Color c, int tolerance = 6) {
+  size_t n = 0;
+  for (size_t i = 0; i + 3 < img.rgba.size(); i += 4)
+    if (std::abs(img.rgba[i] - c.r) + std::abs(img.rgba[i + 1] - c.g) + std::abs(img.rgba[i + 2] - c.b) <= tolerance) ++n;
+  return n;
+}
+
+template <class Panel>
+gui::Image draw_panel(gui::OffscreenRenderer& r, Panel panel) {
+  return r.render_ui([&] {
+    ImGui::SetNextWindowPos({0, 0});
+    ImGui::SetNextWindowSize({static_cast<float>(r.width()), static_cast<float>(r.height())});
+    ImGui::Begin("panel", nullptr, ImGuiWindowFlags_NoDecoration);
+    panel();
+    ImGui::End();
+  });
+}
+
+}  // namespace
+
+TEST_CASE("gui: the simulation tab plays the gait live and scrubs back") {
+  gui::Workbench wb = gui::open_workbench(test::project_path("three_link_square_rearward.toml").string(), kScales);
+  gui::OffscreenRenderer r(900, 600);
+  r.render_ui([&] { gui::draw_workbench(wb); });
+  REQUIRE(wb.simulation.run);
+  CHECK(wb.simulation.run->sim_time() == 0.0);
+  wb.simulation.run->set_playing(true);
+  for (int i = 0; i < 30; ++i) r.render_ui([&] { gui::draw_workbench(wb); });
+  CHECK(wb.simulation.run->sim_time() == Approx(0.5).margin(0.001));  // 30 frames of 1/60 s
+  const LinkPose head = wb.simulation.run->frame(10).links[0];
+  wb.simulation.run->scrub(10);
+  wb.simulation.run->set_playing(false);
+  gui::Image img = r.render_ui([&] { gui::draw_workbench(wb); });
+  CHECK(wb.simulation.run->current().links[0] == head);
+  CHECK(count_near(img, scene::palette::link_fill) > 500);
+  // An edit rebuilds the model: the run restarts on the new project.
+  wb.project.links[0].mass = 0.2;
+  r.render_ui([&] { gui::draw_workbench(wb); });
+  CHECK(wb.simulation.built_from.links[0].mass == 0.2);
+  CHECK(wb.simulation.run->frame_count() == 1);
+}
+
+TEST_CASE("gui: the run monitor plots a run folder and picks up rows as they are written") {
+  const fs::path dir = test::temp_dir("gui_run_monitor");
+  write_file_atomic(dir / "curves.csv", "step,reward\n0,0\n1,1\n");
+  gui::Workbench wb = gui::open_workbench(dir.string(), kScales);  // a folder opens the monitor
+  REQUIRE(wb.run.folder);
+  CHECK(wb.run.folder->curves.table->rows.size() == 2);
+  gui::OffscreenRenderer r(900, 600);
+  gui::Image img = draw_panel(r, [&] { gui::run_panel(wb.run); });
+  CHECK(count_near(img, scene::palette::series(0), 30) > 100);
+  write_file_atomic(dir / "curves.csv", "step,reward\n0,0\n1,1\n2,4\n");
+  gui::poll_run(wb.run, 1e9);
+  CHECK(wb.run.reloads == 1);
+  CHECK(wb.run.folder->curves.table->rows.size() == 3);
+}
+
+TEST_CASE("gui: the fabrication tab shows the generated chassis") {
+  gui::Workbench wb = gui::open_workbench(test::project_path("five_link_fab.toml").string(), kScales);
+  gui::preview_project(wb.fabrication, wb.project, wb.scales);
+  INFO(wb.fabrication.status);
+  REQUIRE_FALSE(wb.fabrication.parts.empty());
+  gui::OffscreenRenderer r(600, 400);
+  gui::Image img = draw_panel(r, [&] { gui::fabrication_panel(wb.fabrication, wb.project, wb.scales, true); });
+  size_t chassis = 0;
+  for (double k : {0.4, 0.55, 0.7, 0.85, 1.0}) {
+    const scene::Color c = scene::palette::chassis;
+    chassis += count_near(img, {static_cast<std::uint8_t>(c.r * k), static_cast<std::uint8_t>(c.g * k),
+                                static_cast<std::uint8_t>(c.b * k), 255}, 25);
+  }
+  CHECK(chassis > 500);
+}
