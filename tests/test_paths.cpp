@@ -13,6 +13,7 @@ fs::path source_dir() { return SQUAMA_SOURCE_DIR; }
 fs::path project_path(const std::string& name) { return source_dir() / "projects" / name; }
 fs::path data_path(const std::string& rel) { return source_dir() / "tests" / "data" / rel; }
 fs::path squama_binary() { return SQUAMA_BINARY; }
+std::string scales_dir() { return (source_dir() / "scales").string(); }
 
 fs::path temp_dir(const std::string& name) {
   fs::path p = fs::temp_directory_path() / ("squama_test_" + name);

@@ -12,6 +12,7 @@ std::filesystem::path project_path(const std::string& name);  // projects/<name>
 std::filesystem::path data_path(const std::string& rel);       // tests/data/<rel>
 std::filesystem::path squama_binary();
 std::filesystem::path temp_dir(const std::string& name);       // fresh, empty
+std::string scales_dir();                                      // scales/ of the source tree
 
 struct CommandResult {
   int exit_code = -1;

@@ -10,36 +10,34 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool refresh_csv(RunCsv& c) {
-  if (!c.file.changed()) return false;
-  if (!c.file.exists()) {
-    c.table.reset();
-    c.error.clear();
+// Re-reads `f` when it changed: `load(text)` on success, `clear()` when it
+// vanished; a failed read keeps the previous content and records why.
+template <class File, class Load, class Clear>
+bool refresh_file(File& f, Load load, Clear clear) {
+  if (!f.file.changed()) return false;
+  f.error.clear();
+  if (!f.file.exists()) {
+    clear();
     return true;
   }
   try {
-    c.table = parse_growing_csv(read_file(c.file.path()), c.file.path().string());
-    c.error.clear();
+    load(read_file(f.file.path()), f.file.path().string());
   } catch (const UserError& e) {
-    c.error = e.what();
+    f.error = e.what();
   }
   return true;
 }
 
+bool refresh_csv(RunCsv& c) {
+  return refresh_file(
+      c, [&](const std::string& text, const std::string& name) { c.table = parse_growing_csv(text, name); },
+      [&] { c.table.reset(); });
+}
+
 bool refresh_json(RunJson& j) {
-  if (!j.file.changed()) return false;
-  if (!j.file.exists()) {
-    j.text.clear();
-    j.error.clear();
-    return true;
-  }
-  try {
-    j.text = parse_json_text(j.file.path().string(), read_file(j.file.path())).dump(2);
-    j.error.clear();
-  } catch (const UserError& e) {
-    j.error = e.what();
-  }
-  return true;
+  return refresh_file(
+      j, [&](const std::string& text, const std::string& name) { j.text = parse_json_text(name, text).dump(2); },
+      [&] { j.text.clear(); });
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kScales = (test::source_dir() / "scales").string();
+const std::string kScales = test::scales_dir();
 
 size_t count_near(const gui::Image& img, scene::Color c, int tolerance = 6) {
   size_t n = 0;

@@ -13,6 +13,7 @@
 #include "engine/scene/run_scenes.h"
 #include "engine/scene/view.h"
 #include "png_probe.h"
+#include "scale_library_fixture.h"
 #include "test_paths.h"
 
 using namespace squama;
@@ -20,10 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const ScaleLibrary& library() {
-  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
-  return lib;
-}
+const ScaleLibrary& library() { return test::shipped_scales(); }
 
 const std::string kProject = test::project_path("three_link_square_rearward.toml").string();
 const std::string kRun = test::data_path("runs/tiny_run").string();

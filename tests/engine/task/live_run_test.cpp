@@ -10,16 +10,14 @@
 #include "engine/scene/palette.h"
 #include "engine/task/live_run.h"
 #include "engine/task/open_loop_run.h"
+#include "scale_library_fixture.h"
 #include "test_paths.h"
 
 using namespace squama;
 
 namespace {
 
-const ScaleLibrary& library() {
-  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
-  return lib;
-}
+const ScaleLibrary& library() { return test::shipped_scales(); }
 
 const Project& rearward() {
   static Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), library());
