@@ -77,6 +77,7 @@ Workbench open_workbench(const std::string& project_file, const std::string& sca
     wb.save_path = "untitled.toml";
   } else if (std::filesystem::is_directory(project_file)) {
     open_run(wb.run, project_file);
+    wb.show_run_tab = true;
     const std::filesystem::path inner = wb.run.folder->project_file();
     if (wb.run.folder->has_project()) {
       wb.project = read_project(inner.string(), wb.scales);
@@ -131,7 +132,9 @@ void draw_workbench(Workbench& wb) {
       simulation_panel(wb.simulation, wb.project, wb.scales, wb.error.empty());
       ImGui::EndTabItem();
     }
-    if (ImGui::BeginTabItem("Run")) {
+    const ImGuiTabItemFlags run_flags = wb.show_run_tab ? ImGuiTabItemFlags_SetSelected : 0;
+    wb.show_run_tab = false;
+    if (ImGui::BeginTabItem("Run", nullptr, run_flags)) {
       run_panel(wb.run);
       ImGui::EndTabItem();
     }

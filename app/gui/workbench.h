@@ -27,6 +27,7 @@ struct Workbench {
   CanvasState friction_canvas, topology_canvas;
   LiveSimulation simulation;
   RunMonitor run;
+  bool show_run_tab = false;  // select the Run tab on the next frame (opened on a run folder)
   FabricationPreview fabrication;
 };
 
