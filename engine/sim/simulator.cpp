@@ -95,6 +95,9 @@ void Simulator::set_orientations(const std::vector<double>& orientation) {
 void Simulator::set_targets(const std::vector<double>& targets) {
   SQUAMA_ASSERT(targets.size() == targets_.size(), "one target per joint");
   for (size_t j = 0; j < targets.size(); ++j) {
+    if (!std::isfinite(targets[j]))
+      throw UserError(fmt::format("servo target for joint '{}' is not finite ({})",
+                                  model_->project().joints[j].name, targets[j]));
     const ServoParams& sp = model_->servo(static_cast<int>(j));
     targets_[j] = std::clamp(targets[j], sp.lower, sp.upper);
   }
@@ -237,11 +240,22 @@ void Simulator::check_finite() const {
     finite = finite && std::isfinite(u[i]) && std::isfinite(q[i]);
     fast = fast || std::abs(u[i]) > vmax;  // cheap trigger for the exact per-link check
   }
-  if (!finite)
+  if (!finite) {
+    // Name the first link whose mobilizer coordinates went bad.
+    const SimModelImpl& m = model_->impl();
+    std::string link = "?";
+    for (int i = 0; i < model_->link_count() && link == "?"; ++i) {
+      const SimTK::MobilizedBody& b = m.matter.getMobilizedBody(m.link_body[i]);
+      for (int k = 0; k < b.getNumU(st); ++k)
+        if (!std::isfinite(u[b.getFirstUIndex(st) + k])) link = model_->project().links[i].name;
+      for (int k = 0; k < b.getNumQ(st); ++k)
+        if (!std::isfinite(q[b.getFirstQIndex(st) + k])) link = model_->project().links[i].name;
+    }
     throw SimulationDiverged(fmt::format(
-        "{}: simulation diverged at t = {:.4f} s: the state became non-finite (NaN/inf); try a "
-        "smaller simulation.time_step or softer servo gains",
-        model_->project().source_file, st.getTime()));
+        "{}: simulation diverged at t = {:.4f} s: the state of link '{}' became non-finite "
+        "(NaN/inf); try a smaller simulation.time_step or softer servo gains",
+        model_->project().source_file, st.getTime(), link));
+  }
   if (!fast) return;
   std::vector<Vec2> lin;
   std::vector<double> ang;

@@ -3,6 +3,8 @@
 // independent of other workers on the same model.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "engine/io/project_reader.h"
 #include "engine/model/chain_robot.h"
 #include "engine/task/open_loop_run.h"
@@ -61,6 +63,22 @@ TEST_CASE("simulator: a diverging simulation stops with an error naming the time
     CHECK(what.find("link 'link") != std::string::npos);
     CHECK(what.find("simulation.max_speed") != std::string::npos);
   }
+}
+
+TEST_CASE("simulator: a non-finite state stops the run naming the link") {
+  ChainSpec spec;
+  spec.links = 3;
+  Project p = make_chain_robot(spec);
+  SimModel model(p, library());
+  Simulator sim(model);
+  CHECK_THROWS_WITH(sim.set_targets({1.0, std::nan("")}), "servo target for joint 'joint1' is not finite (nan)");
+  // A NaN scale orientation poisons the tail's friction force.
+  sim.set_orientations({0.0, 0.0, std::nan("")});
+  sim.set_targets({1.0, -1.0});
+  // At rest friction is zero; the NaN enters at the first moving step and the
+  // mass matrix solve spreads it to every coordinate: the first link is named.
+  CHECK_THROWS_WITH(sim.run(10), Catch::Contains("simulation diverged at t = 0.0020 s") &&
+                                     Catch::Contains("link 'link0'") && Catch::Contains("non-finite"));
 }
 
 TEST_CASE("simulator: workers sharing one model are independent and deterministic") {
