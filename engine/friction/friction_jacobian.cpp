@@ -43,6 +43,14 @@ Mat2 smoothed_support_jacobian(const FrictionPolygon& poly, Vec2 v, double speed
 
 }  // namespace
 
+Mat2 speed_regularization_jacobian(Vec2 v, Vec2 g, double fn, double eps) {
+  double speed = norm(v);
+  if (speed == 0.0 || eps <= 0.0) return {};
+  // d s(|v|)/d|v| = eps^2 / (|v|^2 + eps^2)^(3/2)
+  double ds = fn * eps * eps / std::pow(speed * speed + eps * eps, 1.5) / speed;
+  return {ds * g.x * v.x, ds * g.x * v.y, ds * g.y * v.x, ds * g.y * v.y};
+}
+
 Mat2 friction_force_jacobian(const FrictionPolygon& polygon, const FrictionLaw& law, Vec2 v,
                              double c, double s, double fn, JacobianPart part) {
   double speed = norm(v);
@@ -55,10 +63,7 @@ Mat2 friction_force_jacobian(const FrictionPolygon& polygon, const FrictionLaw& 
   Vec2 vs = rotate(v, c, -s);  // scale frame
   Vec2 g = law.temperature > 0 ? support_smoothed(polygon, vs, law.temperature) : support_exact(polygon, vs);
   double sf = speed_factor(speed, law.eps);
-  // d s(|v|)/d|v| = eps^2 / (|v|^2 + eps^2)^(3/2)
-  double ds = law.eps > 0 ? law.eps * law.eps / std::pow(speed * speed + law.eps * law.eps, 1.5) : 0.0;
-  Vec2 u = (1.0 / speed) * vs;
-  Mat2 J{ds * g.x * u.x, ds * g.x * u.y, ds * g.y * u.x, ds * g.y * u.y};
+  Mat2 J = speed_regularization_jacobian(vs, g, 1.0, law.eps);
   if (law.temperature > 0 && part == JacobianPart::full) {
     Mat2 G = smoothed_support_jacobian(polygon, vs, speed, law.temperature);
     J.xx += sf * G.xx;

@@ -29,4 +29,9 @@ enum class JacobianPart {
 Mat2 friction_force_jacobian(const FrictionPolygon& polygon, const FrictionLaw& law, Vec2 v,
                              double c, double s, double fn, JacobianPart part = JacobianPart::full);
 
+// The JacobianPart::speed derivative from an already evaluated force:
+// fn * s'(|v|) * g v^T, with g the support per unit normal force (the force
+// is fn * s(|v|) * g), all in the frame of v.
+Mat2 speed_regularization_jacobian(Vec2 v, Vec2 g, double fn, double eps);
+
 }  // namespace squama

@@ -19,6 +19,14 @@ void FrictionElement::realizeTopology(State& state) const {
   Vector init(2 * model_.link_count(), 0.0);
   for (int i = 0; i < model_.link_count(); ++i) init[2 * i] = 1.0;
   orientation_var_ = impl_.forces.allocateDiscreteVariable(state, Stage::Dynamics, new Value<Vector>(init));
+  samples_cache_ = impl_.forces.allocateCacheEntry(
+      state, Stage::Velocity, Stage::Dynamics,
+      new Value<std::vector<ContactSample>>(std::vector<ContactSample>(model_.contacts().size())));
+}
+
+const std::vector<ContactSample>& FrictionElement::samples(const State& state) const {
+  return static_cast<const Value<std::vector<ContactSample>>&>(
+             impl_.forces.getCacheEntry(state, samples_cache_)).get();
 }
 
 void FrictionElement::set_orientations(State& state, const std::vector<double>& orientation) const {
@@ -72,26 +80,33 @@ void FrictionElement::for_each_contact(const State& state, Sink&& sink) const {
       ls /= len;
     }
     const double dc = cs[2 * c.link], ds = cs[2 * c.link + 1];
-    Vec2 f = friction_force(model_.polygon(c.link), law, {v[0], v[1]}, lc * dc - ls * ds,
-                            ls * dc + lc * ds, fn);
-    sink(c, *body, r, f, contact ? fn : 0.0);
+    const double sc = lc * dc - ls * ds, ss = ls * dc + lc * ds;
+    const Vec2 vel{v[0], v[1]};
+    Vec2 f = friction_force(model_.polygon(c.link), law, vel, sc, ss, fn);
+    ContactSample sample{{X.p()[0] + r[0], X.p()[1] + r[1]}, vel, {0.0, 0.0}, fn};
+    const double scale = fn * speed_factor(norm(vel), law.eps);
+    if (scale > 0) sample.unit_force = (1.0 / scale) * f;
+    sink(c, *body, r, f, contact ? fn : 0.0, sample);
   }
 }
 
 void FrictionElement::calcForce(const State& state, Vector_<SpatialVec>& body_forces,
                                 Vector_<Vec3>&, Vector&) const {
+  auto& samples = static_cast<Value<std::vector<ContactSample>>&>(
+                      impl_.forces.updCacheEntry(state, samples_cache_)).upd();
+  size_t k = 0;
   for_each_contact(state, [&](const ContactPoint&, const MobilizedBody& body, const Vec3& r, Vec2 f,
-                              double normal) {
+                              double normal, const ContactSample& sample) {
     const Vec3 F(f.x, f.y, normal);
     body_forces[body.getMobilizedBodyIndex()] += SpatialVec(r % F, F);
+    samples[k++] = sample;
   });
 }
 
 void FrictionElement::contact_forces(const State& state, std::vector<Vec2>& out) const {
   out.clear();
-  for_each_contact(state, [&](const ContactPoint&, const MobilizedBody&, const Vec3&, Vec2 f, double) {
-    out.push_back(f);
-  });
+  for_each_contact(state, [&](const ContactPoint&, const MobilizedBody&, const Vec3&, Vec2 f, double,
+                              const ContactSample&) { out.push_back(f); });
 }
 
 void ServoElement::realizeTopology(State& state) const {

@@ -8,6 +8,15 @@
 
 namespace squama {
 
+// What the friction element computed at one contact, kept in a per-state cache
+// entry so the stepper's implicit terms reuse it (world frame).
+struct ContactSample {
+  Vec2 point;       // m, contact point (x, y)
+  Vec2 velocity;    // m/s, sliding velocity
+  Vec2 unit_force;  // support per unit normal force: force = fn * s(|v|) * unit_force
+  double fn = 0.0;  // N
+};
+
 class FrictionElement : public SimTK::Force::Custom::Implementation {
  public:
   FrictionElement(const SimModel& model, const SimModelImpl& impl) : model_(model), impl_(impl) {}
@@ -22,6 +31,8 @@ class FrictionElement : public SimTK::Force::Custom::Implementation {
   void set_orientations(SimTK::State& state, const std::vector<double>& orientation) const;
   // cos d_i, sin d_i of link i's scale orientation.
   Vec2 orientation(const SimTK::State& state, int link) const;
+  // Per contact (model.contacts() order), for a state realized to Dynamics.
+  const std::vector<ContactSample>& samples(const SimTK::State& state) const;
   // Friction force [N, world] on each contact point for a state realized to Velocity.
   void contact_forces(const SimTK::State& state, std::vector<Vec2>& out) const;
 
@@ -32,6 +43,7 @@ class FrictionElement : public SimTK::Force::Custom::Implementation {
   const SimModel& model_;
   const SimModelImpl& impl_;
   mutable SimTK::DiscreteVariableIndex orientation_var_;
+  mutable SimTK::CacheEntryIndex samples_cache_;
 };
 
 class ServoElement : public SimTK::Force::Custom::Implementation {

@@ -23,8 +23,7 @@ struct Simulator::State {
   Eigen::VectorXd rhs, du;
   Eigen::MatrixXd Jc;       // 2 x n contact point Jacobian (work space)
   std::vector<int> columns; // its non-zero columns
-  std::vector<SimTK::Transform> X;    // per link pose (work space)
-  std::vector<SimTK::SpatialVec> V;   // per link velocity (work space)
+  std::vector<Vec2> origin;  // per link origin (work space)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   std::vector<Vec2> joint_world;  // joint axis locations (work space)
 };
@@ -40,8 +39,7 @@ Simulator::Simulator(const SimModel& model) : model_(&model), s_(std::make_uniqu
   s_->zero_udot = 0.0;
   s_->residual.resize(m.nu);
   s_->columns.reserve(m.nu);
-  s_->X.resize(model.link_count());
-  s_->V.resize(model.link_count());
+  s_->origin.resize(model.link_count());
   s_->lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m.nu);
   s_->joint_world.resize(model.joint_count());
   m.friction->set_orientations(s_->state, model.project().design.orientation);
@@ -179,37 +177,35 @@ void Simulator::add_implicit_friction(double h) {
   const SimModelImpl& m = model_->impl();
   const SimTK::State& st = s_->state;
   const Project& p = model_->project();
-  std::vector<SimTK::Transform>& X = s_->X;
-  std::vector<SimTK::SpatialVec>& V = s_->V;
+  // Contact positions, velocities and supports as the friction element just
+  // computed them; link and joint positions once per step.
+  const std::vector<ContactSample>& samples = m.friction->samples(st);
+  std::vector<Vec2>& origin = s_->origin;
   for (int i = 0; i < model_->link_count(); ++i) {
-    const SimTK::MobilizedBody& b = m.matter.getMobilizedBody(m.link_body[i]);
-    X[i] = b.getBodyTransform(st);
-    V[i] = b.getBodyVelocity(st);
+    const SimTK::Vec3& o = m.matter.getMobilizedBody(m.link_body[i]).getBodyOriginLocation(st);
+    origin[i] = {o[0], o[1]};
   }
   for (int j = 0; j < model_->joint_count(); ++j) {
-    SimTK::Vec3 a = X[p.joints[j].child] * SimTK::Vec3(p.joints[j].child_anchor.x, p.joints[j].child_anchor.y, 0);
+    const SimTK::Transform& Xc = m.matter.getMobilizedBody(m.link_body[p.joints[j].child]).getBodyTransform(st);
+    SimTK::Vec3 a = Xc * SimTK::Vec3(p.joints[j].child_anchor.x, p.joints[j].child_anchor.y, 0);
     s_->joint_world[j] = {a[0], a[1]};
   }
   Eigen::MatrixXd& A = s_->A;
   Eigen::MatrixXd& Jc = s_->Jc;
-  for (const ContactPoint& c : model_->contacts()) {
-    const SimTK::Transform& Xl = X[c.link];
-    const SimTK::Vec3 r = Xl.R() * SimTK::Vec3(c.local.x, c.local.y, 0);
-    const SimTK::Vec3 pw = Xl.p() + r;
-    const SimTK::Vec3 vw = V[c.link][1] + V[c.link][0] % r;
-    const double lc = Xl.R().x()[0], ls = Xl.R().x()[1];
-    Vec2 d = model_->impl().friction->orientation(st, c.link);
-    Mat2 D = friction_force_jacobian(model_->polygon(c.link), model_->friction_law(), {vw[0], vw[1]},
-                                     lc * d.x - ls * d.y, ls * d.x + lc * d.y, c.fn,
-                                     JacobianPart::speed);
+  const double eps = model_->friction_law().eps;
+  for (size_t ci = 0; ci < samples.size(); ++ci) {
+    const ContactPoint& c = model_->contacts()[ci];
+    const ContactSample& cs = samples[ci];
+    const Vec2 pw = cs.point;
+    Mat2 D = speed_regularization_jacobian(cs.velocity, cs.unit_force, cs.fn, eps);
     // Only the root's three columns and the path's joints are non-zero.
     std::vector<int>& cols = s_->columns;
     cols.clear();
     int ru = m.root_u[c.link];
     int root = model_->topology().roots[model_->topology().body_of_link[c.link]];
-    const SimTK::Vec3& o = X[root].p();
-    Jc(0, ru) = -(pw[1] - o[1]);
-    Jc(1, ru) = pw[0] - o[0];
+    const Vec2 o = origin[root];
+    Jc(0, ru) = -(pw.y - o.y);
+    Jc(1, ru) = pw.x - o.x;
     Jc(0, ru + 1) = 1.0;
     Jc(1, ru + 1) = 0.0;
     Jc(0, ru + 2) = 0.0;
@@ -217,8 +213,8 @@ void Simulator::add_implicit_friction(double h) {
     cols.insert(cols.end(), {ru, ru + 1, ru + 2});
     for (int j : m.joints_to_root[c.link]) {
       int k = m.joint_u[j];
-      Jc(0, k) = -(pw[1] - s_->joint_world[j].y);
-      Jc(1, k) = pw[0] - s_->joint_world[j].x;
+      Jc(0, k) = -(pw.y - s_->joint_world[j].y);
+      Jc(1, k) = pw.x - s_->joint_world[j].x;
       cols.push_back(k);
     }
     // A -= h Jc^T D Jc over the non-zero columns.
