@@ -8,6 +8,7 @@
 
 #include "engine/friction/friction_jacobian.h"
 #include "engine/sim/force_elements.h"
+#include "engine/sim/planar_mass_matrix.h"
 #include "engine/util/check.h"
 
 namespace squama {
@@ -24,6 +25,8 @@ struct Simulator::State {
   Eigen::MatrixXd Jc;       // 2 x n contact point Jacobian (work space)
   std::vector<int> columns; // its non-zero columns
   std::vector<Vec2> origin;  // per link origin (work space)
+  std::vector<PlanarLinkInertia> inertia;  // planar mass matrix inputs
+  std::vector<int> joint_u;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   std::vector<Vec2> joint_world;  // joint axis locations (work space)
 };
@@ -40,6 +43,13 @@ Simulator::Simulator(const SimModel& model) : model_(&model), s_(std::make_uniqu
   s_->residual.resize(m.nu);
   s_->columns.reserve(m.nu);
   s_->origin.resize(model.link_count());
+  for (int i = 0; i < model.link_count(); ++i) {
+    const Link& l = model.project().links[i];
+    int root = model.topology().roots[model.topology().body_of_link[i]];
+    s_->inertia.push_back({l.mass, l.mass * (l.length * l.length + l.width * l.width) / 12.0,
+                           m.root_u[i], root, m.joints_to_root[i]});
+  }
+  for (SimTK::UIndex k : m.joint_u) s_->joint_u.push_back(k);
   s_->lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m.nu);
   s_->joint_world.resize(model.joint_count());
   m.friction->set_orientations(s_->state, model.project().design.orientation);
@@ -124,11 +134,16 @@ void Simulator::step() {
                                                 s_->zero_udot, s_->residual);
   // 3. Implicit servo terms: with tau(q + h u+, u+) linearized,
   //    (M + h (d + h k) P) du = h (M udot - h k u)  on the joint coordinates.
-  m.matter.calcM(st, s_->M);
-  SQUAMA_ASSERT(s_->M.hasContiguousData(), "mass matrix storage");
   Eigen::MatrixXd& A = s_->A;
   Eigen::VectorXd& rhs = s_->rhs;
-  A = Eigen::Map<const Eigen::MatrixXd>(s_->M.getContiguousScalarData(), n, n);
+  if (model_->contact_mode()) {
+    m.matter.calcM(st, s_->M);
+    SQUAMA_ASSERT(s_->M.hasContiguousData(), "mass matrix storage");
+    A = Eigen::Map<const Eigen::MatrixXd>(s_->M.getContiguousScalarData(), n, n);
+  } else {
+    update_planar_kinematics();
+    planar_mass_matrix(s_->inertia, s_->origin, s_->joint_world, s_->joint_u, A, s_->columns);
+  }
   for (int r = 0; r < n; ++r) rhs[r] = -s_->residual[r];
   for (int j = 0; j < nj; ++j) {
     ServoTorque t = m.servo->torque(st, j);
@@ -170,26 +185,45 @@ void Simulator::step() {
   check_finite();
 }
 
-void Simulator::add_implicit_friction(double h) {
-  // A -= h * Jc^T (df/dv) Jc for every contact, Jc the point's 2 x n velocity
-  // Jacobian: the root's (omega, vx, vy) columns and one column per joint on the
-  // path to the root (rotation about the joint's axis).
+void Simulator::update_planar_kinematics() {
   const SimModelImpl& m = model_->impl();
   const SimTK::State& st = s_->state;
   const Project& p = model_->project();
-  // Contact positions, velocities and supports as the friction element just
-  // computed them; link and joint positions once per step.
-  const std::vector<ContactSample>& samples = m.friction->samples(st);
-  std::vector<Vec2>& origin = s_->origin;
   for (int i = 0; i < model_->link_count(); ++i) {
     const SimTK::Vec3& o = m.matter.getMobilizedBody(m.link_body[i]).getBodyOriginLocation(st);
-    origin[i] = {o[0], o[1]};
+    s_->origin[i] = {o[0], o[1]};
   }
   for (int j = 0; j < model_->joint_count(); ++j) {
     const SimTK::Transform& Xc = m.matter.getMobilizedBody(m.link_body[p.joints[j].child]).getBodyTransform(st);
     SimTK::Vec3 a = Xc * SimTK::Vec3(p.joints[j].child_anchor.x, p.joints[j].child_anchor.y, 0);
     s_->joint_world[j] = {a[0], a[1]};
   }
+}
+
+void Simulator::mass_matrices(Eigen::MatrixXd& simbody, Eigen::MatrixXd& planar) {
+  const SimModelImpl& m = model_->impl();
+  m.system.realize(s_->state, Stage::Position);
+  m.matter.calcM(s_->state, s_->M);
+  simbody = Eigen::Map<const Eigen::MatrixXd>(s_->M.getContiguousScalarData(), m.nu, m.nu);
+  planar.resize(m.nu, m.nu);
+  if (model_->contact_mode()) {
+    planar = simbody;
+    return;
+  }
+  update_planar_kinematics();
+  planar_mass_matrix(s_->inertia, s_->origin, s_->joint_world, s_->joint_u, planar, s_->columns);
+}
+
+void Simulator::add_implicit_friction(double h) {
+  // A -= h * Jc^T (df/dv) Jc for every contact, Jc the point's 2 x n velocity
+  // Jacobian: the root's (omega, vx, vy) columns and one column per joint on the
+  // path to the root (rotation about the joint's axis).
+  const SimModelImpl& m = model_->impl();
+  const SimTK::State& st = s_->state;
+  // Contact positions, velocities and supports as the friction element just
+  // computed them; link origins and joint axes from update_planar_kinematics().
+  const std::vector<ContactSample>& samples = m.friction->samples(st);
+  const std::vector<Vec2>& origin = s_->origin;
   Eigen::MatrixXd& A = s_->A;
   Eigen::MatrixXd& Jc = s_->Jc;
   const double eps = model_->friction_law().eps;

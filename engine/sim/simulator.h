@@ -2,6 +2,7 @@
 // the servo commands, and a fixed-step integrator (see step()).
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <vector>
 
@@ -59,9 +60,13 @@ class Simulator {
   double kinetic_energy() const;
   // Friction force [N, world] per contact point (model().contacts() order).
   void contact_forces(std::vector<Vec2>& out) const;
+  // Diagnostics: the mass matrix from Simbody and, in planar mode, the one the
+  // stepper computes from link poses (they agree to rounding).
+  void mass_matrices(Eigen::MatrixXd& simbody, Eigen::MatrixXd& planar);
 
  private:
   void check_finite() const;
+  void update_planar_kinematics();
   void add_implicit_friction(double h);
 
   const SimModel* model_;

@@ -110,3 +110,21 @@ TEST_CASE("simulator: servos track a held reference within the joint limits") {
   CHECK(q[0] == Approx(deg_to_rad(45)).margin(deg_to_rad(2)));
   CHECK(q[1] == Approx(deg_to_rad(-120)).margin(deg_to_rad(2)));
 }
+
+TEST_CASE("simulator: the planar mass matrix from link poses equals Simbody's") {
+  ChainSpec spec;
+  spec.links = 6;
+  Project p = make_chain_robot(spec);
+  p.links[2].mass = 0.3;
+  p.links[4].width = 0.05;
+  SimModel model(p, library());
+  Simulator sim(model);
+  Eigen::MatrixXd simbody, planar;
+  for (int k = 0; k < 5; ++k) {
+    sim.set_targets({0.9, -0.4, 1.2, -1.0, 0.5});
+    sim.run(200);  // bent, moving configurations
+    sim.mass_matrices(simbody, planar);
+    REQUIRE(simbody.rows() == 3 + 5);
+    CHECK((simbody - planar).cwiseAbs().maxCoeff() < 1e-12 * simbody.cwiseAbs().maxCoeff());
+  }
+}
