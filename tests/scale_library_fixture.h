@@ -1,6 +1,7 @@
 // The shipped scale library, loaded once per test executable.
 #pragma once
 
+#include "engine/io/project_reader.h"
 #include "engine/scale/scale_library.h"
 #include "test_paths.h"
 
@@ -9,6 +10,11 @@ namespace squama::test {
 inline const ScaleLibrary& shipped_scales() {
   static const ScaleLibrary lib = ScaleLibrary::load(scales_dir());
   return lib;
+}
+
+// projects/<name>, read against the shipped scales.
+inline Project shipped_project(const std::string& name) {
+  return read_project(project_path(name).string(), shipped_scales());
 }
 
 }  // namespace squama::test

@@ -15,6 +15,7 @@
 #include "engine/scene/topology_scene.h"
 #include "engine/scene/view.h"
 #include "png_probe.h"
+#include "scale_library_fixture.h"
 #include "test_paths.h"
 
 using namespace squama;
@@ -24,11 +25,6 @@ namespace {
 
 using test::load_png;
 using test::Png;
-
-const ScaleLibrary& library() {
-  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
-  return lib;
-}
 
 const std::string kProject = test::project_path("three_link_square_rearward.toml").string();
 
@@ -47,7 +43,7 @@ TEST_CASE("render: simulation view shows every link of the rest pose where the v
   CHECK(png.width == 640);
   CHECK(png.height == 480);
   CHECK(png.distinct_colours() > 10);
-  Project p = read_project(kProject, library());
+  Project p = read_project(kProject, test::shipped_scales());
   std::vector<LinkPose> poses = rest_poses(p);
   scene::View view = scene::fit_view(scene::scene_from_poses(p, poses), 640, 480);
   for (const LinkPose& q : poses) CHECK(png.near(view.to_pixel(q.origin()), scene::palette::link_fill, 0, 6));
@@ -60,12 +56,12 @@ TEST_CASE("render: friction view draws the raw profile through its radar points"
   Png png = render("--view friction", dir / "friction.png");
   CHECK(png.width == 800);
   CHECK(png.height == 600);
-  Project p = read_project(kProject, library());
-  scene::Scene s = scene::friction_charts_scene(p, library());
+  Project p = read_project(kProject, test::shipped_scales());
+  scene::Scene s = scene::friction_charts_scene(p, test::shipped_scales());
   scene::View view = scene::fit_view(s, 800, 600);
-  scene::Scene one = scene::friction_chart_scene(library().at("rearward"), 0.0);
+  scene::Scene one = scene::friction_chart_scene(test::shipped_scales().at("rearward"), 0.0);
   Vec2 shift = s.extent.min - one.extent.min;  // the first chart's placement
-  const ScaleType& rear = library().at("rearward");
+  const ScaleType& rear = test::shipped_scales().at("rearward");
   for (int k = 0; k < 8; ++k) {
     Vec2 at = view.to_pixel(scene::radar_point(rear.mu[k], k, 0.0) + shift);
     CHECK(png.near(at, scene::palette::raw_profile));
@@ -77,7 +73,7 @@ TEST_CASE("render: topology view draws one node per link") {
   fs::path dir = test::temp_dir("render_topology");
   Png png = render("--view topology --width 500 --height 300", dir / "topology.png");
   CHECK(png.width == 500);
-  Project p = read_project(kProject, library());
+  Project p = read_project(kProject, test::shipped_scales());
   scene::Scene s = scene::topology_scene(p);
   scene::View view = scene::fit_view(s, 500, 300);
   for (Vec2 at : scene::topology_layout(p)) CHECK(png.near(view.to_pixel(at), scene::palette::node_fill, 0, 6));
@@ -117,7 +113,7 @@ TEST_CASE("render: a trajectory gives frame sequences and an animated GIF") {
   CHECK(head == "GIF89a");
   // At t = 0.5 s the head has moved 0.05 m forward: the view follows the trajectory.
   Png half = render("--view simulation --time 0.5" + traj, dir / "t.png");
-  Project p = read_project(kProject, library());
+  Project p = read_project(kProject, test::shipped_scales());
   Trajectory tr = trajectory_from_csv(read_csv((dir / "trajectory.csv").string()), p);
   scene::RobotOverlay overlay;
   overlay.traces.push_back(tr.path(0));

@@ -6,19 +6,15 @@
 #include "engine/io/project_reader.h"
 #include "engine/util/angles.h"
 #include "engine/util/user_error.h"
+#include "scale_library_fixture.h"
 #include "test_paths.h"
 
 using namespace squama;
 
 namespace {
 
-const ScaleLibrary& library() {
-  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
-  return lib;
-}
-
 Project three_link() {
-  return read_project(test::project_path("three_link_square_rearward.toml").string(), library());
+  return read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
 }
 
 }  // namespace
@@ -41,7 +37,7 @@ TEST_CASE("project_edit: removing a link removes its joints and gait entries and
   CHECK(q.joints[0].child == 1);
   REQUIRE(q.task.gait.size() == 1);
   CHECK(q.task.gait[0].joint == 0);
-  CHECK(edit::validation_error(q, library()).empty());
+  CHECK(edit::validation_error(q, test::shipped_scales()).empty());
 }
 
 TEST_CASE("project_edit: a link added to the tail with a joint gives a valid, longer robot") {
@@ -55,18 +51,18 @@ TEST_CASE("project_edit: a link added to the tail with a joint gives a valid, lo
   CHECK(p.joints[2].parent == 2);
   CHECK(p.joints[2].child == 3);
   CHECK(p.joints[2].servo_id == 3);  // 1 and 2 are taken
-  CHECK(edit::validation_error(p, library()).empty());
+  CHECK(edit::validation_error(p, test::shipped_scales()).empty());
 }
 
 TEST_CASE("project_edit: an unattached link is reported by the same validation as squama check") {
   Project p = three_link();
   edit::add_link(p, "rearward");
-  std::string error = edit::validation_error(p, library());
+  std::string error = edit::validation_error(p, test::shipped_scales());
   CHECK(error.find("link[4] (link1)") != std::string::npos);
   CHECK(error.find("is connected to nothing") != std::string::npos);
   edit::remove_joint(p, 0);
   edit::remove_link(p, 3);
-  CHECK(edit::validation_error(p, library()).find("connected to nothing") != std::string::npos);
+  CHECK(edit::validation_error(p, test::shipped_scales()).find("connected to nothing") != std::string::npos);
 }
 
 TEST_CASE("project_edit: rename, orientation and scale edits") {
@@ -78,13 +74,13 @@ TEST_CASE("project_edit: rename, orientation and scale edits") {
   edit::rename_link(p, 1, "torso");
   CHECK(p.links[1].name == "torso");
   CHECK(p.initial.bodies[0].link == "torso");
-  CHECK(edit::validation_error(p, library()).empty());
+  CHECK(edit::validation_error(p, test::shipped_scales()).empty());
   edit::rename_link(p, 1, "head");
-  CHECK(edit::validation_error(p, library()).find("duplicate link name 'head'") != std::string::npos);
+  CHECK(edit::validation_error(p, test::shipped_scales()).find("duplicate link name 'head'") != std::string::npos);
 
   edit::set_orientation(p, 2, -kPi / 2);
   CHECK(p.design.orientation[2] == Approx(1.5 * kPi));
-  edit::set_scale(p, 0, "directional", library());
+  edit::set_scale(p, 0, "directional", test::shipped_scales());
   CHECK(p.links[0].scale == "directional");
-  CHECK_THROWS_AS(edit::set_scale(p, 0, "rearwards", library()), UserError);
+  CHECK_THROWS_AS(edit::set_scale(p, 0, "rearwards", test::shipped_scales()), UserError);
 }

@@ -9,17 +9,13 @@
 #include "engine/model/topology.h"
 #include "engine/util/angles.h"
 #include "engine/util/user_error.h"
+#include "scale_library_fixture.h"
 #include "test_paths.h"
 
 using namespace squama;
 namespace fs = std::filesystem;
 
 namespace {
-
-const ScaleLibrary& library() {
-  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
-  return lib;
-}
 
 struct Expectation {
   std::string message;
@@ -51,7 +47,7 @@ TEST_CASE("project reader: every shipped project is valid") {
   for (const auto& entry : fs::directory_iterator(test::source_dir() / "projects")) {
     if (entry.path().extension() != ".toml") continue;
     INFO(entry.path().string());
-    CHECK_NOTHROW(read_project(entry.path().string(), library()));
+    CHECK_NOTHROW(read_project(entry.path().string(), test::shipped_scales()));
     ++count;
   }
   CHECK(count >= 7);
@@ -65,7 +61,7 @@ TEST_CASE("project reader: each broken file fails with its expected message, fil
     INFO(entry.path().filename().string() << " expects: " << e.message);
     std::string what;
     try {
-      read_project(entry.path().string(), library());
+      read_project(entry.path().string(), test::shipped_scales());
     } catch (const UserError& err) {
       what = err.what();
     }
@@ -80,7 +76,7 @@ TEST_CASE("project reader: each broken file fails with its expected message, fil
 
 TEST_CASE("project reader: a missing file is a clear error, not a crash") {
   try {
-    read_project("/nonexistent/robot.toml", library());
+    read_project("/nonexistent/robot.toml", test::shipped_scales());
     FAIL("expected an error");
   } catch (const UserError& e) {
     CHECK(std::string(e.what()) == "/nonexistent/robot.toml: no such file");
@@ -88,7 +84,7 @@ TEST_CASE("project reader: a missing file is a clear error, not a crash") {
 }
 
 TEST_CASE("project reader: the three-link robot reads with SI units and defaults") {
-  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), library());
+  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
   REQUIRE(p.links.size() == 3);
   REQUIRE(p.joints.size() == 2);
   CHECK(p.links[0].name == "head");
@@ -107,7 +103,7 @@ TEST_CASE("project reader: the three-link robot reads with SI units and defaults
 }
 
 TEST_CASE("project reader: eight independent boxes are eight bodies with their own initial state") {
-  Project p = read_project(test::project_path("fig4_boxes.toml").string(), library());
+  Project p = read_project(test::project_path("fig4_boxes.toml").string(), test::shipped_scales());
   Topology t = build_topology(p);
   CHECK(t.body_count() == 8);
   REQUIRE(p.initial.bodies.size() == 8);
@@ -126,7 +122,7 @@ TEST_CASE("project reader: orientations wrap into 0..360 deg and frozen links ar
   text.replace(text.find(from), from.size(), "orientation_deg = [-90, 450, 180]\nfrozen = [\"mid\"]");
   fs::path file = dir / "p.toml";
   std::ofstream(file) << text;
-  Project p = read_project(file.string(), library());
+  Project p = read_project(file.string(), test::shipped_scales());
   CHECK(p.design.orientation[0] == Approx(deg_to_rad(270)));
   CHECK(p.design.orientation[1] == Approx(deg_to_rad(90)));
   CHECK(p.design.orientation[2] == Approx(kPi));

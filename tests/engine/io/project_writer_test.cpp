@@ -6,17 +6,13 @@
 
 #include "engine/io/project_reader.h"
 #include "engine/util/angles.h"
+#include "scale_library_fixture.h"
 #include "test_paths.h"
 
 using namespace squama;
 namespace fs = std::filesystem;
 
 namespace {
-
-const ScaleLibrary& library() {
-  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
-  return lib;
-}
 
 // The content of a project, without where it was read from.
 Project content(Project p) {
@@ -30,7 +26,7 @@ Project content(Project p) {
 }
 
 Project round_trip(const Project& p) {
-  return read_project_text(project_to_toml(p), "saved.toml", library());
+  return read_project_text(project_to_toml(p), "saved.toml", test::shipped_scales());
 }
 
 }  // namespace
@@ -40,7 +36,7 @@ TEST_CASE("project_writer: load, save, load gives the identical project for ever
   for (const auto& entry : fs::directory_iterator(test::source_dir() / "projects")) {
     if (entry.path().extension() != ".toml") continue;
     INFO(entry.path().string());
-    Project original = read_project(entry.path().string(), library());
+    Project original = read_project(entry.path().string(), test::shipped_scales());
     Project again = round_trip(original);
     CHECK(content(again) == content(original));
     CHECK(project_to_toml(again) == project_to_toml(original));  // saving is stable
@@ -51,7 +47,7 @@ TEST_CASE("project_writer: load, save, load gives the identical project for ever
 
 // Angles edited in degrees (as the GUI does) come back bit-exactly; so does everything else.
 TEST_CASE("project_writer: edited angles, frozen links, escapes and settings survive bit-exactly") {
-  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), library());
+  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
   p.description = "quote \" backslash \\ newline\n tab\t end";
   p.design.orientation = {deg_to_rad(70.7), wrap_two_pi(deg_to_rad(-0.1)), deg_to_rad(1e-3)};
   p.design.frozen = {false, true, true};
@@ -78,8 +74,8 @@ TEST_CASE("project_writer: edited angles, frozen links, escapes and settings sur
 
 TEST_CASE("project_writer: write_project creates a file that squama check accepts") {
   fs::path dir = test::temp_dir("project_writer");
-  Project p = read_project(test::project_path("fig4_boxes.toml").string(), library());
+  Project p = read_project(test::project_path("fig4_boxes.toml").string(), test::shipped_scales());
   write_project(p, dir / "out" / "boxes.toml");
-  Project back = read_project((dir / "out" / "boxes.toml").string(), library());
+  Project back = read_project((dir / "out" / "boxes.toml").string(), test::shipped_scales());
   CHECK(content(back) == content(p));
 }

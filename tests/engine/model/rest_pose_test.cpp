@@ -4,19 +4,15 @@
 
 #include "engine/io/project_reader.h"
 #include "engine/util/angles.h"
+#include "scale_library_fixture.h"
 #include "test_paths.h"
 
 using namespace squama;
 
 namespace {
 
-const ScaleLibrary& library() {
-  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
-  return lib;
-}
-
 Project three_link() {
-  return read_project(test::project_path("three_link_square_rearward.toml").string(), library());
+  return read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
 }
 
 void check_pose(const LinkPose& q, double x, double y, double theta) {
@@ -68,7 +64,7 @@ TEST_CASE("rest_pose: the initial state places the root, or the named link of a 
 }
 
 TEST_CASE("rest_pose: separate bodies each sit at their own initial position") {
-  Project p = read_project(test::project_path("fig4_boxes.toml").string(), library());
+  Project p = read_project(test::project_path("fig4_boxes.toml").string(), test::shipped_scales());
   auto q = rest_poses(p);
   REQUIRE(q.size() == 8);
   for (const BodyInitial& b : p.initial.bodies)

@@ -13,6 +13,7 @@
 #include "engine/scene/topology_scene.h"
 #include "engine/scene/view.h"
 #include "engine/util/angles.h"
+#include "scale_library_fixture.h"
 #include "test_paths.h"
 
 using namespace squama;
@@ -20,13 +21,8 @@ using namespace squama::scene;
 
 namespace {
 
-const ScaleLibrary& library() {
-  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
-  return lib;
-}
-
 Project three_link() {
-  return read_project(test::project_path("three_link_square_rearward.toml").string(), library());
+  return read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
 }
 
 const Polyline* find_line(const Scene& s, Color c) {
@@ -50,7 +46,7 @@ TEST_CASE("robot_scene: one box per link at its pose, with the link's size") {
 }
 
 TEST_CASE("friction_chart: raw profile points sit at mu_k along k*45deg + orientation") {
-  const ScaleType& rear = library().at("rearward");
+  const ScaleType& rear = test::shipped_scales().at("rearward");
   double d = deg_to_rad(30);
   Scene s = friction_chart_scene(rear, d);
   const Polyline* raw = find_line(s, palette::raw_profile);
@@ -68,8 +64,8 @@ TEST_CASE("friction_chart: raw profile points sit at mu_k along k*45deg + orient
 
 TEST_CASE("friction_chart: one chart per link, side by side") {
   Project p = three_link();
-  Scene all = friction_charts_scene(p, library());
-  Scene one = friction_charts_scene(p, library(), 1);
+  Scene all = friction_charts_scene(p, test::shipped_scales());
+  Scene one = friction_charts_scene(p, test::shipped_scales(), 1);
   CHECK(all.boxes.empty());
   CHECK(all.extent.max.x - all.extent.min.x ==
         Approx(3 * (one.extent.max.x - one.extent.min.x)));

@@ -4,27 +4,15 @@
 
 #include "engine/io/project_reader.h"
 #include "engine/task/open_loop_run.h"
+#include "scale_library_fixture.h"
 #include "test_paths.h"
 
 using namespace squama;
 
-namespace {
-
-const ScaleLibrary& library() {
-  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
-  return lib;
-}
-
-Project project(const std::string& name) {
-  return read_project(test::project_path(name).string(), library());
-}
-
-}  // namespace
-
 TEST_CASE("contact mode: a robot at rest stays at rest at the static sinkage") {
-  Project p = project("three_link_square_contact.toml");
+  Project p = test::shipped_project("three_link_square_contact.toml");
   p.task.type = TaskType::none;
-  SimModel model(p, library());
+  SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   Vec2 start = sim.center_of_mass();
   sim.run(1000);
@@ -36,9 +24,9 @@ TEST_CASE("contact mode: a robot at rest stays at rest at the static sinkage") {
 }
 
 TEST_CASE("contact mode: a box pushed along its low-friction axis slides v0^2/(2 mu g)") {
-  Project p = project("fig4_boxes.toml");
+  Project p = test::shipped_project("fig4_boxes.toml");
   p.sim.mode = SimMode::contact;
-  SimModel model(p, library());
+  SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   sim.run(2000);
   std::vector<LinkPose> pose;
@@ -49,16 +37,16 @@ TEST_CASE("contact mode: a box pushed along its low-friction axis slides v0^2/(2
 }
 
 TEST_CASE("contact mode: the square-wave gait converges and agrees with the planar model") {
-  Project p = project("three_link_square_contact.toml");
+  Project p = test::shipped_project("three_link_square_contact.toml");
   auto displacement = [&](double dt) {
     Project q = p;
     q.sim.time_step = dt;
-    SimModel model(q, library());
+    SimModel model(q, test::shipped_scales());
     Simulator sim(model);
     return run_open_loop(sim, 10.0, 0.0).summary.com_displacement;
   };
   double coarse = displacement(p.sim.time_step), fine = displacement(p.sim.time_step / 8);
-  SimModel planar_model(project("three_link_square_rearward.toml"), library());
+  SimModel planar_model(test::shipped_project("three_link_square_rearward.toml"), test::shipped_scales());
   Simulator planar(planar_model);
   double flat = run_open_loop(planar, 10.0, 0.0).summary.com_displacement;
   INFO("contact " << coarse << " m, contact at dt/8 " << fine << " m, planar " << flat << " m");

@@ -9,23 +9,15 @@
 #include "engine/io/project_reader.h"
 #include "engine/task/open_loop_run.h"
 #include "engine/util/angles.h"
+#include "scale_library_fixture.h"
 #include "test_paths.h"
 
 using namespace squama;
 
 namespace {
 
-const ScaleLibrary& library() {
-  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
-  return lib;
-}
-
-Project project(const std::string& name) {
-  return read_project(test::project_path(name).string(), library());
-}
-
 OpenLoopRun simulate(const Project& p, double seconds) {
-  SimModel model(p, library());
+  SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   return run_open_loop(sim, seconds, 0.1);
 }
@@ -34,7 +26,7 @@ OpenLoopRun simulate(const Project& p, double seconds) {
 // independently of Simbody at a tenth of the step.
 Vec2 point_mass_stop(const Project& p, int box, Vec2 v0, double seconds) {
   const Link& l = p.links[box];
-  const FrictionPolygon& poly = library().at(l.scale).polygon;
+  const FrictionPolygon& poly = test::shipped_scales().at(l.scale).polygon;
   FrictionLaw law{p.sim.friction_eps, p.sim.friction_temperature};
   const double dt = p.sim.time_step / 10;
   Vec2 x{0, 0}, v = v0;
@@ -49,10 +41,10 @@ Vec2 point_mass_stop(const Project& p, int box, Vec2 v0, double seconds) {
 }  // namespace
 
 TEST_CASE("paper Fig. 2: isotropic displacement is below 10% of both anisotropic ones") {
-  double iso02 = simulate(project("fig2_iso_0.2.toml"), 10).summary.com_displacement;
-  double iso08 = simulate(project("fig2_iso_0.8.toml"), 10).summary.com_displacement;
-  double dir = simulate(project("fig2_directional.toml"), 10).summary.com_displacement;
-  double lr = simulate(project("fig2_left_right.toml"), 10).summary.com_displacement;
+  double iso02 = simulate(test::shipped_project("fig2_iso_0.2.toml"), 10).summary.com_displacement;
+  double iso08 = simulate(test::shipped_project("fig2_iso_0.8.toml"), 10).summary.com_displacement;
+  double dir = simulate(test::shipped_project("fig2_directional.toml"), 10).summary.com_displacement;
+  double lr = simulate(test::shipped_project("fig2_left_right.toml"), 10).summary.com_displacement;
   INFO("iso 0.2: " << iso02 << " iso 0.8: " << iso08 << " directional: " << dir << " left-right: " << lr);
   double smaller = std::min(dir, lr);
   CHECK(iso02 < 0.1 * smaller);
@@ -61,7 +53,7 @@ TEST_CASE("paper Fig. 2: isotropic displacement is below 10% of both anisotropic
 }
 
 TEST_CASE("paper Fig. 4: pushed boxes follow maximal dissipation and bend toward low friction") {
-  Project p = project("fig4_boxes.toml");
+  Project p = test::shipped_project("fig4_boxes.toml");
   const double seconds = 2.0;
   OpenLoopRun run = simulate(p, seconds);
   const std::vector<LinkPose>& end = run.samples.back().links;
@@ -87,8 +79,8 @@ TEST_CASE("paper Fig. 4: pushed boxes follow maximal dissipation and bend toward
 }
 
 TEST_CASE("paper Sec. 8.2: rearward scales move the square-wave robot 5x farther than isotropic") {
-  RunSummary rear = simulate(project("three_link_square_rearward.toml"), 10).summary;
-  RunSummary iso = simulate(project("three_link_square_iso.toml"), 10).summary;
+  RunSummary rear = simulate(test::shipped_project("three_link_square_rearward.toml"), 10).summary;
+  RunSummary iso = simulate(test::shipped_project("three_link_square_iso.toml"), 10).summary;
   INFO("rearward forward " << rear.forward_distance << " m, isotropic " << iso.forward_distance << " m");
   CHECK(rear.forward_distance > 0.5);
   CHECK(rear.forward_distance > 5 * std::abs(iso.forward_distance));

@@ -7,20 +7,16 @@
 #include "engine/io/project_reader.h"
 #include "engine/model/chain_robot.h"
 #include "engine/task/open_loop_run.h"
+#include "scale_library_fixture.h"
 #include "test_paths.h"
 
 using namespace squama;
 
 namespace {
 
-const ScaleLibrary& library() {
-  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
-  return lib;
-}
-
 RunSummary run(Project p, double dt, double seconds) {
   p.sim.time_step = dt;
-  SimModel model(p, library());
+  SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   return run_open_loop(sim, seconds, 0.0).summary;
 }
@@ -39,7 +35,7 @@ void check_converged(const Project& p, double seconds) {
 }  // namespace
 
 TEST_CASE("simulator: 3-link +-90 deg square wave at the default step is within 2% of an 8x smaller step") {
-  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), library());
+  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
   check_converged(p, 10.0);
 }
 
@@ -50,6 +46,6 @@ TEST_CASE("simulator: 5-link travelling sine at the default step is within 2% of
 }
 
 TEST_CASE("simulator: the Fig. 2 two-link robot at the default step is within 2% of an 8x smaller step") {
-  Project p = read_project(test::project_path("fig2_directional.toml").string(), library());
+  Project p = read_project(test::project_path("fig2_directional.toml").string(), test::shipped_scales());
   check_converged(p, 10.0);
 }

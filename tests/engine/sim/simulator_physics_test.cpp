@@ -9,18 +9,10 @@
 #include "engine/model/chain_robot.h"
 #include "engine/task/open_loop_run.h"
 #include "engine/util/angles.h"
+#include "scale_library_fixture.h"
 #include "test_paths.h"
 
 using namespace squama;
-
-namespace {
-
-const ScaleLibrary& library() {
-  static ScaleLibrary lib = ScaleLibrary::load(test::source_dir() / "scales");
-  return lib;
-}
-
-}  // namespace
 
 TEST_CASE("simulator: with no actuation and initial velocities kinetic energy never increases") {
   ChainSpec spec;
@@ -31,7 +23,7 @@ TEST_CASE("simulator: with no actuation and initial velocities kinetic energy ne
   p.task.type = TaskType::none;
   p.initial.all.velocity = {0.6, 0.3};
   p.initial.all.angular_velocity = 4.0;
-  SimModel model(p, library());
+  SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   double ke = sim.kinetic_energy();
   REQUIRE(ke > 0.01);
@@ -52,7 +44,7 @@ TEST_CASE("simulator: a diverging simulation stops with an error naming the time
   spec.links = 3;
   Project p = make_chain_robot(spec);
   p.initial.all.velocity = {80.0, 0.0};  // beyond simulation.max_speed = 50 m/s
-  SimModel model(p, library());
+  SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   try {
     sim.step();
@@ -69,7 +61,7 @@ TEST_CASE("simulator: a non-finite state stops the run naming the link") {
   ChainSpec spec;
   spec.links = 3;
   Project p = make_chain_robot(spec);
-  SimModel model(p, library());
+  SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   CHECK_THROWS_WITH(sim.set_targets({1.0, std::nan("")}), "servo target for joint 'joint1' is not finite (nan)");
   // A NaN scale orientation poisons the tail's friction force.
@@ -82,8 +74,8 @@ TEST_CASE("simulator: a non-finite state stops the run naming the link") {
 }
 
 TEST_CASE("simulator: workers sharing one model are independent and deterministic") {
-  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), library());
-  SimModel model(p, library());
+  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
+  SimModel model(p, test::shipped_scales());
   Simulator a(model), b(model);
   b.set_orientations({1.0, 2.0, 3.0});
   RunSummary rb = run_open_loop(b, 1.0, 0.0).summary;
@@ -99,9 +91,9 @@ TEST_CASE("simulator: workers sharing one model are independent and deterministi
 }
 
 TEST_CASE("simulator: servos track a held reference within the joint limits") {
-  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), library());
+  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
   p.task.type = TaskType::none;
-  SimModel model(p, library());
+  SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   sim.set_targets({deg_to_rad(45), deg_to_rad(-170)});  // the second is clamped to -120 deg
   sim.run(2000);
@@ -117,7 +109,7 @@ TEST_CASE("simulator: the planar mass matrix from link poses equals Simbody's") 
   Project p = make_chain_robot(spec);
   p.links[2].mass = 0.3;
   p.links[4].width = 0.05;
-  SimModel model(p, library());
+  SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   Eigen::MatrixXd simbody, planar;
   for (int k = 0; k < 5; ++k) {
