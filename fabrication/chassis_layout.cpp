@@ -7,6 +7,7 @@
 
 #include "engine/util/angles.h"
 #include "engine/util/user_error.h"
+#include "fabrication/keyed_outline.h"
 
 namespace squama::fab {
 
@@ -51,20 +52,12 @@ std::vector<Mount> place_mounts(const Project& p, int link, const ChassisParams&
   return mounts;
 }
 
-// Distance from `p` to the slot rectangle (0 inside).
-double distance_to_slot(Vec2 p, const Slot& s, double hx, double hy) {
-  const Vec2 q = rotate(p - s.centre, -s.angle);
-  const double dx = std::max(std::abs(q.x) - hx, 0.0), dy = std::max(std::abs(q.y) - hy, 0.0);
-  return std::hypot(dx, dy);
-}
-
 struct Fit {
   std::vector<Slot> slots;
   int grid = 0, edge = 0, mount = 0;
 };
 
 Fit fit_grid(const ChassisLayout& lay, Vec2 phase, const ChassisParams& c) {
-  const double hx = lay.slot_length / 2, hy = lay.slot_width / 2;
   const double px = lay.slot_length + c.slot_web, py = lay.slot_width + c.slot_web;
   const double reach = std::hypot(lay.length, lay.width) / 2;
   const int ni = static_cast<int>(std::ceil(reach / px)) + 1;
@@ -76,18 +69,16 @@ Fit fit_grid(const ChassisLayout& lay, Vec2 phase, const ChassisParams& c) {
       const Slot s{rotate(Vec2{phase.x + i * px, phase.y + j * py}, lay.orientation), lay.orientation};
       if (std::abs(s.centre.x) > lay.length / 2 || std::abs(s.centre.y) > lay.width / 2) continue;
       ++fit.grid;
-      const auto corners = std::array<Vec2, 4>{Vec2{hx, hy}, Vec2{-hx, hy}, Vec2{-hx, -hy}, Vec2{hx, -hy}};
+      // The outline and the shrunk plate are convex: the outline is inside iff its corners are.
+      const std::vector<Vec2> outline = slot_outline(lay, s);
       bool inside = true;
-      for (Vec2 k : corners) {
-        const Vec2 w = s.centre + rotate(k, s.angle);
-        inside = inside && std::abs(w.x) <= ex && std::abs(w.y) <= ey;
-      }
+      for (Vec2 w : outline) inside = inside && std::abs(w.x) <= ex && std::abs(w.y) <= ey;
       if (!inside) {
         ++fit.edge;
         continue;
       }
       bool clear = true;
-      for (const Mount& m : lay.mounts) clear = clear && distance_to_slot(m.centre, s, hx, hy) >= c.mount_keepout;
+      for (const Mount& m : lay.mounts) clear = clear && distance_to_convex(outline, m.centre) >= c.mount_keepout;
       if (!clear) {
         ++fit.mount;
         continue;
@@ -111,6 +102,14 @@ ChassisLayout layout_chassis(const Project& project, int link, double orientatio
   lay.orientation = wrap_two_pi(orientation);
   lay.slot_length = scale.footprint_length_mm * 1e-3 + 2 * params.slot_clearance;
   lay.slot_width = scale.footprint_width_mm * 1e-3 + 2 * params.slot_clearance;
+  if (params.key_chamfer >= std::min(scale.footprint_length_mm, scale.footprint_width_mm / 2) * 1e-3)
+    throw_user_error(scale.source_file, 0, "footprint_mm",
+                     fmt::format("[{}, {}] is too small for the {:.1f} mm key chamfers of a slot; "
+                                 "need a length above {:.1f} mm and a width above {:.1f} mm",
+                                 scale.footprint_length_mm, scale.footprint_width_mm,
+                                 params.key_chamfer * 1e3, params.key_chamfer * 1e3,
+                                 2 * params.key_chamfer * 1e3));
+  lay.slot_chamfer = offset_chamfer(params.key_chamfer, params.slot_clearance);
   lay.mounts = place_mounts(project, link, params);
 
   const double px = lay.slot_length + params.slot_web, py = lay.slot_width + params.slot_web;
@@ -135,6 +134,11 @@ ChassisLayout layout_chassis(const Project& project, int link, double orientatio
   lay.dropped_edge = best.edge;
   lay.dropped_mount = best.mount;
   return lay;
+}
+
+std::vector<Vec2> slot_outline(const ChassisLayout& lay, const Slot& slot) {
+  return placed_outline(keyed_outline(lay.slot_length, lay.slot_width, lay.slot_chamfer), slot.centre,
+                        slot.angle);
 }
 
 }  // namespace squama::fab

@@ -18,7 +18,7 @@ TriMesh chassis_plate_mesh(const ChassisLayout& lay, const ChassisParams& params
   const double z0 = -kOvershoot, z1 = lay.thickness + kOvershoot;
   TriMesh cutters;
   for (const Slot& s : lay.slots)
-    append(cutters, prism_mesh(rectangle_points(s.centre, lay.slot_length, lay.slot_width, s.angle), z0, z1));
+    append(cutters, prism_mesh(slot_outline(lay, s), z0, z1));
   for (const Mount& m : lay.mounts)
     for (Vec2 h : m.holes)
       append(cutters, cylinder_mesh(h, params.mount_hole_diameter / 2, z0, z1, params.hole_segments));

@@ -1,6 +1,6 @@
 // The chassis plate of one link as a solid: a plate of the link's length and
 // width (z from 0 to the plate thickness, link frame, metres) minus every
-// scale slot and servo mount hole of its layout, cut in one CGAL difference.
+// keyed scale slot and servo mount hole of its layout, cut in one CGAL difference.
 #pragma once
 
 #include "fabrication/chassis_layout.h"

@@ -7,6 +7,7 @@ namespace squama::fab {
 struct ChassisParams {
   double plate_thickness = 3e-3;     // also the height of a scale's plug
   double slot_clearance = 0.2e-3;    // per side, between scale plug and slot wall
+  double key_chamfer = 3e-3;         // 45 deg chamfer legs on a plug's two +x corners (the key)
   double slot_web = 2e-3;            // material left between neighbouring slots
   double edge_margin = 2e-3;         // material left between a slot and the plate edge
   double mount_hole_diameter = 2.4e-3;  // M2 clearance

@@ -17,6 +17,7 @@
 #include "engine/util/user_error.h"
 #include "fabrication/assembly.h"
 #include "fabrication/chassis_mesh.h"
+#include "fabrication/keyed_outline.h"
 #include "fabrication/mesh_io.h"
 #include "fabrication/mesh_validity.h"
 #include "fabrication/source_meshes.h"
@@ -52,7 +53,10 @@ TriMesh load_part_mesh(const fs::path& file, const std::string& source, const st
   return m;
 }
 
-TriMesh load_scale_mesh(const ScaleType& scale, const ChassisParams& params) {
+// The scale's mesh, checked against its footprint and against the keyed slot
+// of `lay` (every plug vertex, z up to the plate thickness, inside the slot
+// outline centred on the origin: exact, the outline being convex).
+TriMesh load_scale_mesh(const ScaleType& scale, const ChassisLayout& lay, const ChassisParams& params) {
   if (scale.mesh.empty())
     throw_user_error(scale.source_file, 0, "mesh", "not set; fabrication needs the scale's printable mesh");
   TriMesh m = load_part_mesh(data_dir() / scale.mesh, scale.source_file, "mesh");
@@ -64,6 +68,14 @@ TriMesh load_scale_mesh(const ScaleType& scale, const ChassisParams& params) {
                      fmt::format("{} is {:.1f} x {:.1f} mm, larger than footprint_mm [{}, {}]", scale.mesh,
                                  (b.max[0] - b.min[0]) * 1e3, (b.max[1] - b.min[1]) * 1e3,
                                  scale.footprint_length_mm, scale.footprint_width_mm));
+  const std::vector<Vec2> slot = keyed_outline(lay.slot_length, lay.slot_width, lay.slot_chamfer);
+  for (const Point3& p : m.vertices)
+    if (p[2] <= params.plate_thickness + 1e-9 && !inside_convex(slot, {p[0], p[1]}, 1e-9))
+      throw_user_error(scale.source_file, 0, "mesh",
+                       fmt::format("{}: the plug does not fit the keyed slot: its point ({:.2f}, {:.2f}, "
+                                   "{:.2f}) mm is outside the footprint with both +x corners chamfered "
+                                   "by {:.1f} mm (see meshes/README.md)",
+                                   scale.mesh, p[0] * 1e3, p[1] * 1e3, p[2] * 1e3, params.key_chamfer * 1e3));
   return m;
 }
 
@@ -88,8 +100,8 @@ FabricationResult fabricate(const Project& project, const ScaleLibrary& scales,
     const Clock::time_point t0 = Clock::now();
     const Link& link = project.links[i];
     const ScaleType& scale = scales.at(link.scale);
-    if (!scale_mesh.count(scale.id)) scale_mesh[scale.id] = load_scale_mesh(scale, params);
     const ChassisLayout lay = layout_chassis(project, static_cast<int>(i), orientation[i], scale, params);
+    if (!scale_mesh.count(scale.id)) scale_mesh[scale.id] = load_scale_mesh(scale, lay, params);
     const TriMesh plate = chassis_plate_mesh(lay, params);
     const TriMesh mm = to_file_millimetres(plate);
     require_solid(mm, "chassis of link '" + link.name + "'");

@@ -66,13 +66,6 @@ std::vector<Vec2> circle_points(Vec2 centre, double radius, int segments) {
   return pts;
 }
 
-std::vector<Vec2> rectangle_points(Vec2 centre, double size_x, double size_y, double angle) {
-  const double hx = size_x / 2, hy = size_y / 2;
-  std::vector<Vec2> pts = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
-  for (auto& p : pts) p = centre + rotate(p, angle);
-  return pts;
-}
-
 TriMesh cylinder_mesh(Vec2 centre, double radius, double z0, double z1, int segments) {
   return prism_mesh(circle_points(centre, radius, segments), z0, z1);
 }

@@ -32,7 +32,5 @@ TriMesh loft_mesh(const std::vector<LoftRing>& rings);
 
 // The `segments` points of a circle, counter-clockwise from angle 0.
 std::vector<Vec2> circle_points(Vec2 centre, double radius, int segments);
-// A rectangle of the given size centred at `centre`, rotated by `angle` (rad).
-std::vector<Vec2> rectangle_points(Vec2 centre, double size_x, double size_y, double angle);
 
 }  // namespace squama::fab

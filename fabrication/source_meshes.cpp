@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "engine/util/angles.h"
+#include "fabrication/keyed_outline.h"
 #include "fabrication/mesh_boolean.h"
 #include "fabrication/mesh_primitives.h"
 
@@ -15,6 +17,37 @@ constexpr int kTeeth = 4;
 constexpr double kToothHeight = 1.5e-3;
 constexpr double kPadHeight = 1.5e-3;
 constexpr int kPadSegments = 32;
+constexpr double kCutterOvershoot = 1e-3;  // cutters pass every face they do not cut
+
+// Prisms removing the two +x corners of a length x width block beyond the key
+// chamfer lines, from z0 to z1; the cutters' only faces inside the block lie
+// on the chamfer planes.
+TriMesh key_corner_cutters(double length, double width, double chamfer, double z0, double z1) {
+  const double hx = length / 2, hy = width / 2, e = kCutterOvershoot;
+  TriMesh cutters;
+  for (double side : {1.0, -1.0}) {
+    // Along the chamfer line past both sides of the block, then out around the corner.
+    std::vector<Vec2> tri = {{hx - chamfer - e, hy + e}, {hx + e, hy - chamfer - e}, {hx + e, hy + e}};
+    if (side < 0) {
+      for (Vec2& p : tri) p.y = -p.y;
+      std::swap(tri[0], tri[1]);  // the mirror image, counter-clockwise again
+    }
+    append(cutters, prism_mesh(tri, z0 - e, z1 + e));
+  }
+  return cutters;
+}
+
+// Point where the ray from the origin along `dir` leaves a convex
+// counter-clockwise polygon containing the origin.
+Vec2 ray_exit(const std::vector<Vec2>& polygon, Vec2 dir) {
+  double t = 1e9;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const Vec2 a = polygon[i], e = polygon[(i + 1) % polygon.size()] - a;
+    const Vec2 n{e.y, -e.x};  // outward normal
+    if (dot(n, dir) > 1e-12) t = std::min(t, dot(n, a) / dot(n, dir));
+  }
+  return t * dir;
+}
 
 }  // namespace
 
@@ -27,23 +60,30 @@ TriMesh sawtooth_scale_mesh(double length, double width, const ChassisParams& pa
     profile.push_back({xk, hp + kToothHeight});  // ramp rises toward -x
     if (k > 0) profile.push_back({xk, hp});      // vertical face looking toward -x
   }
-  return profile_extrusion_mesh(profile, -width / 2, width / 2);
+  const TriMesh body = profile_extrusion_mesh(profile, -width / 2, width / 2);
+  return mesh_difference(body, key_corner_cutters(length, width, params.key_chamfer, 0.0, hp + kToothHeight));
 }
 
 TriMesh pad_scale_mesh(double length, double width, const ChassisParams& params) {
-  // One loft, no boolean: the plug's rectangle sampled on the rays of the dome's
-  // circle points, a flat shoulder at plate height, then a quarter-ellipse dome.
+  // One loft, no boolean: the keyed plug outline sampled on rays (the dome's
+  // 32 directions plus the outline's corners), a flat shoulder at plate
+  // height, then a quarter-ellipse dome sampled on the same rays.
   const double hp = params.plate_thickness, r = 0.45 * std::min(length, width);
+  const std::vector<Vec2> outline = keyed_outline(length, width, params.key_chamfer);
+  std::vector<double> angles;
+  for (int k = 0; k < kPadSegments; ++k) angles.push_back(2.0 * kPi * k / kPadSegments);
+  for (const Vec2& p : outline) angles.push_back(wrap_two_pi(std::atan2(p.y, p.x)));
+  std::sort(angles.begin(), angles.end());
+  angles.erase(std::unique(angles.begin(), angles.end(), [](double a, double b) { return b - a < 1e-9; }),
+               angles.end());
   std::vector<Vec2> plug;
-  for (const Vec2& d : circle_points({0, 0}, 1.0, kPadSegments)) {
-    const double sx = std::abs(d.x) > 1e-12 ? (length / 2) / std::abs(d.x) : 1e9;
-    const double sy = std::abs(d.y) > 1e-12 ? (width / 2) / std::abs(d.y) : 1e9;
-    plug.push_back(std::min(sx, sy) * d);
-  }
+  for (double a : angles) plug.push_back(ray_exit(outline, {std::cos(a), std::sin(a)}));
   std::vector<LoftRing> rings = {{plug, 0.0}, {plug, hp}};
   for (double f : {0.0, 0.4, 0.7, 0.9, 1.0}) {
     const double rr = r * std::sqrt(1.0 - 0.75 * f * f);
-    rings.push_back({circle_points({0, 0}, rr, kPadSegments), hp + f * kPadHeight});
+    std::vector<Vec2> ring;
+    for (double a : angles) ring.push_back({rr * std::cos(a), rr * std::sin(a)});
+    rings.push_back({ring, hp + f * kPadHeight});
   }
   return loft_mesh(rings);
 }

@@ -12,12 +12,15 @@
 namespace squama::fab {
 
 // A directional scale on a `length` x `width` footprint (length along the
-// principal axis +x): a plug of plate thickness (z from 0) that fits a chassis
-// slot, topped by sawtooth ramps that descend toward +x with vertical faces
-// toward -x, so sliding along +x is easy and against it catches.
+// principal axis +x): a plug of plate thickness (z from 0) that fits a keyed
+// chassis slot, topped by sawtooth ramps that descend toward +x with vertical
+// faces toward -x, so sliding along +x is easy and against it catches. The
+// key: both +x corners are chamfered (params.key_chamfer) through the full
+// height, so the part points along its principal axis (keyed_outline.h).
 TriMesh sawtooth_scale_mesh(double length, double width, const ChassisParams& params);
 
-// An isotropic scale: the same plug topped by a round dome-shaped pad.
+// An isotropic scale: the same keyed plug topped by a round dome-shaped pad
+// (the key is harmless there; one plug design fits every slot).
 TriMesh pad_scale_mesh(double length, double width, const ChassisParams& params);
 
 // LX-16A-class servo envelope, nominal 45 x 25 x 32 mm body plus a 20 mm horn

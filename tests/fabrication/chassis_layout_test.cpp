@@ -69,17 +69,44 @@ TEST_CASE("chassis layout: every kept slot lies inside the plate margin and clea
     CHECK(lay.grid_slots >= static_cast<int>(lay.slots.size()) + lay.dropped_edge + lay.dropped_mount);
     for (const Slot& s : lay.slots) {
       CHECK(std::abs(s.angle - deg_to_rad(deg)) < 1e-12);
-      for (Vec2 k : {Vec2{1, 1}, Vec2{-1, 1}, Vec2{-1, -1}, Vec2{1, -1}}) {
-        const Vec2 w = s.centre + rotate(Vec2{k.x * lay.slot_length / 2, k.y * lay.slot_width / 2}, s.angle);
+      const std::vector<Vec2> outline = slot_outline(lay, s);
+      REQUIRE(outline.size() == 6);
+      for (size_t k = 0; k < outline.size(); ++k) {
+        const Vec2 w = outline[k];
         CHECK(std::abs(w.x) <= 0.05 - c.edge_margin + 1e-12);
         CHECK(std::abs(w.y) <= 0.02 - c.edge_margin + 1e-12);
+        // The mount centre is at least the keep-out radius from the outline's
+        // boundary (sampled); a point inside a 10.4 mm slot is nearer than 5.2 mm.
+        const Vec2 e = outline[(k + 1) % outline.size()] - w;
+        for (int t = 0; t <= 100; ++t)
+          CHECK(norm(lay.mounts[0].centre - (w + (t / 100.0) * e)) >= c.mount_keepout - 1e-12);
       }
-      // The mount centre is outside the slot grown by the keep-out radius.
-      const Vec2 q = rotate(lay.mounts[0].centre - s.centre, -s.angle);
-      const double dx = std::max(std::abs(q.x) - lay.slot_length / 2, 0.0);
-      const double dy = std::max(std::abs(q.y) - lay.slot_width / 2, 0.0);
-      CHECK(std::hypot(dx, dy) >= c.mount_keepout - 1e-12);
+      // The key chamfers sit on the slot's +x side: the outline's +x extreme is
+      // narrower than its -x extreme.
+      const Vec2 ax{std::cos(s.angle), std::sin(s.angle)};
+      int front = 0, back = 0;
+      for (Vec2 w : outline) {
+        const double u = dot(w - s.centre, ax);
+        front += std::abs(u - lay.slot_length / 2) < 1e-12;
+        back += std::abs(u + lay.slot_length / 2) < 1e-12;
+      }
+      CHECK(front == 2);
+      CHECK(back == 2);
+      CHECK(norm(outline[2] - outline[3]) == Approx(lay.slot_width - 2 * lay.slot_chamfer));
     }
+  }
+}
+
+TEST_CASE("chassis layout: a footprint too narrow for the key chamfers is a user error naming the scale") {
+  ScaleType narrow = ten_mm_scale();
+  narrow.source_file = "scales/narrow.toml";
+  narrow.footprint_width_mm = 5;  // two 3 mm chamfers need more than 6 mm
+  try {
+    layout_chassis(one_link(0.1, 0.04), 0, 0.0, narrow, {});
+    FAIL("expected a UserError");
+  } catch (const UserError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("scales/narrow.toml: footprint_mm"));
+    CHECK_THAT(std::string(e.what()), Catch::Contains("key chamfers"));
   }
 }
 

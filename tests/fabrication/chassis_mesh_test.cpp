@@ -2,6 +2,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <map>
+
 #include "engine/io/project_reader.h"
 #include "engine/util/angles.h"
 #include "fabrication/mesh_measure.h"
@@ -33,16 +36,53 @@ TEST_CASE("chassis mesh: plates of five_link_fab are valid solids whose slot wal
     // Through holes counted from the mesh's topology: one per slot, two per mount.
     CHECK(test::through_holes(mm) == static_cast<int>(lay.slots.size() + 2 * lay.mounts.size()));
 
-    // The walls inside the plate run along the design orientation (square slots: modulo 90 deg).
+    // The walls inside the plate run along the design orientation (modulo 90 deg;
+    // the key direction, modulo 360, is checked below).
     const double measured = test::inner_wall_direction_deg(mm, lay.length * 1e3, lay.width * 1e3);
     CHECK(test::angle_difference_deg(measured, rad_to_deg(p.design.orientation[i]), 90.0) < 0.5);
 
-    // Volume: plate minus slot prisms minus hole prisms (24-gons).
+    // Volume: plate minus keyed slot prisms (two chamfered corners each) minus hole prisms (24-gons).
     const double hole_area = 0.5 * c.hole_segments * std::pow(c.mount_hole_diameter / 2, 2) *
                              std::sin(2 * kPi / c.hole_segments);
-    const double expected = (lay.length * lay.width - lay.slots.size() * lay.slot_length * lay.slot_width -
+    const double slot_area = lay.slot_length * lay.slot_width - lay.slot_chamfer * lay.slot_chamfer;
+    const double expected = (lay.length * lay.width - lay.slots.size() * slot_area -
                              2.0 * lay.mounts.size() * hole_area) * lay.thickness * 1e9;
     CHECK(check.volume == Approx(expected).epsilon(1e-5));
+  }
+}
+
+TEST_CASE("chassis mesh: every slot's key points along d_i modulo 360 deg, so d, d + 90 and d + 180 differ") {
+  const ScaleLibrary scales = library();
+  const Project p = read_project(test::project_path("five_link_fab.toml").string(), scales);
+  const ChassisParams c;
+  const int link = 1;  // 'neck': a servo mount at each end
+  std::map<double, TriMesh> plates;
+  for (double deg : {0.0, 90.0, 180.0, 270.0, 30.0, 120.0, 210.0, 72.5, 252.5, 345.0}) {
+    INFO("d = " << deg << " deg");
+    const ChassisLayout lay = layout_chassis(p, link, deg_to_rad(deg), scales.at(p.links[link].scale), c);
+    const TriMesh mm = to_file_millimetres(chassis_plate_mesh(lay, c));
+    const std::vector<test::MeasuredSlot> found = test::measure_keyed_slots(mm, lay.length * 1e3, lay.width * 1e3, 5.0);
+    REQUIRE(found.size() == lay.slots.size());
+    for (const test::MeasuredSlot& s : found) {
+      double nearest = 1e9;
+      for (const Slot& ls : lay.slots) nearest = std::min(nearest, norm(s.centre - 1e3 * ls.centre));
+      CHECK(nearest < 0.01);  // mm: the measured centre is a layout slot's
+      INFO("slot at (" << s.centre.x << ", " << s.centre.y << ") mm");
+      CHECK(test::angle_difference_deg(s.key_deg, deg, 360.0) < 0.5);
+    }
+    plates[deg] = mm;
+  }
+  // Geometrically different plates, not only different measurements.
+  const auto sorted_vertices = [](const TriMesh& m) {
+    std::vector<Point3> v = m.vertices;
+    for (auto& q : v)
+      for (double& x : q) x = std::round(x * 1e3) / 1e3;
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  for (auto [a, b] : {std::pair{0.0, 90.0}, {0.0, 180.0}, {90.0, 270.0}, {30.0, 120.0}, {30.0, 210.0}, {72.5, 252.5}}) {
+    INFO(a << " vs " << b << " deg");
+    CHECK(sorted_vertices(plates[a]) != sorted_vertices(plates[b]));
   }
 }
 

@@ -1,0 +1,85 @@
+#include "fabrication/keyed_outline.h"
+
+#include <catch2/catch.hpp>
+
+#include <limits>
+
+#include "engine/io/project_reader.h"
+#include "engine/util/angles.h"
+#include "fabrication/chassis_mesh.h"
+#include "fabrication/mesh_io.h"
+#include "fabrication/mesh_measure.h"
+#include "test_paths.h"
+
+using namespace squama;
+using namespace squama::fab;
+
+namespace {
+
+// Signed distance from `p` to the line through edge i of a counter-clockwise polygon (> 0 inside).
+double inside_distance(const std::vector<Vec2>& poly, size_t i, Vec2 p) {
+  const Vec2 a = poly[i], e = poly[(i + 1) % poly.size()] - a;
+  return cross(e, p - a) / norm(e);
+}
+
+}  // namespace
+
+TEST_CASE("keyed outline: a plug's outline offset by the clearance is the slot's, with a uniform gap") {
+  const double c = 0.2, a = 3.0;
+  const std::vector<Vec2> plug = keyed_outline(10, 10, a);
+  const std::vector<Vec2> slot = keyed_outline(10.4, 10.4, offset_chamfer(a, c));
+  REQUIRE(slot.size() == 6);
+  for (size_t i = 0; i < slot.size(); ++i) {
+    double gap = std::numeric_limits<double>::infinity();
+    for (Vec2 p : plug) gap = std::min(gap, inside_distance(slot, i, p));
+    CHECK(gap == Approx(c).margin(1e-12));
+  }
+  CHECK(distance_to_convex(slot, {0, 0}) == 0.0);
+  CHECK(distance_to_convex(slot, {-8.2, 0}) == Approx(3.0));  // 3 mm behind the -x side
+  CHECK(distance_to_convex(slot, {7.2, 7.2}) > 2.0);          // the chamfered corner is farther
+}
+
+TEST_CASE("keyed outline: each committed scale part fits the plate's slot only in the designed orientation") {
+  const ScaleLibrary scales = ScaleLibrary::load(test::source_dir() / "scales");
+  const Project p = read_project(test::project_path("five_link_fab.toml").string(), scales);
+  const ChassisParams c;
+  const ChassisLayout lay = layout_chassis(p, 0, deg_to_rad(30.0), scales.at(p.links[0].scale), c);
+  const TriMesh plate = to_file_millimetres(chassis_plate_mesh(lay, c));
+  // Slot outlines as cut in the plate mesh, not as the layout describes them.
+  const std::vector<test::MeasuredSlot> found = test::measure_keyed_slots(plate, 100.0, 40.0, 5.0);
+  REQUIRE(found.size() == lay.slots.size());
+  const test::MeasuredSlot& hole = found.front();
+  const Slot* slot = nullptr;
+  for (const Slot& s : lay.slots)
+    if (norm(1e3 * s.centre - hole.centre) < 0.01) slot = &s;
+  REQUIRE(slot != nullptr);
+
+  for (const char* file : {"scale_sawtooth.stl", "scale_pad.stl"}) {
+    INFO(file);
+    const std::vector<NamedMesh> read = read_mesh_file(test::source_dir() / "meshes" / file);
+    REQUIRE(read.size() == 1);
+    const TriMesh part = scaled(read.front().mesh, 1e-3);
+    for (int quarter = 0; quarter < 4; ++quarter) {
+      INFO("turned by " << 90 * quarter << " deg");
+      const Slot turned{slot->centre, slot->angle + quarter * kPi / 2};
+      const TriMesh mounted = to_file_millimetres(mounted_scale(part, turned, lay.thickness));
+      // The plug is the part between the plate's faces (z from 0 to the thickness).
+      double worst = std::numeric_limits<double>::infinity();  // smallest gap, mm (< 0: collides)
+      std::vector<double> edge_gap(hole.outline.size(), std::numeric_limits<double>::infinity());
+      for (const Point3& q : mounted.vertices) {
+        if (q[2] < -1e-4) continue;
+        for (size_t i = 0; i < hole.outline.size(); ++i) {
+          const double d = inside_distance(hole.outline, i, {q[0], q[1]});
+          worst = std::min(worst, d);
+          edge_gap[i] = std::min(edge_gap[i], d);
+        }
+      }
+      if (quarter == 0) {
+        // Fits, and snugly: every wall of the slot, chamfers included, is one clearance from the plug.
+        for (double g : edge_gap) CHECK(g == Approx(c.slot_clearance * 1e3).margin(1e-3));
+      } else {
+        CHECK(worst < -1.0);  // an unchamfered corner runs more than 1 mm into the plate
+      }
+    }
+  }
+}
