@@ -6,8 +6,12 @@
 
 #include "engine/io/project_reader.h"
 #include "engine/util/angles.h"
+#include "engine/util/atomic_file.h"
+#include "engine/util/user_error.h"
 #include "fabrication/chassis_mesh.h"
+#include "fabrication/fabricate.h"
 #include "fabrication/mesh_io.h"
+#include "fabrication/mesh_primitives.h"
 #include "fabrication/mesh_measure.h"
 #include "test_paths.h"
 
@@ -81,5 +85,26 @@ TEST_CASE("keyed outline: each committed scale part fits the plate's slot only i
         CHECK(worst < -1.0);  // an unchamfered corner runs more than 1 mm into the plate
       }
     }
+  }
+}
+
+TEST_CASE("keyed outline: fabricate rejects a scale mesh whose plug ignores the key, naming the scale file") {
+  // A plain 10 x 10 mm block: the old square plug, which would fit a slot four ways.
+  const std::filesystem::path stl = test::temp_dir("unkeyed_scale") / "square.stl";
+  write_file_atomic(stl, stl_binary_bytes({"square", to_file_millimetres(box_mesh({-5e-3, -5e-3, 0}, {5e-3, 5e-3, 4.5e-3}))}));
+  ScaleLibrary scales = ScaleLibrary::load(test::source_dir() / "scales");
+  ScaleType square = scales.at("directional");
+  square.mesh = stl.string();  // absolute: data_dir() / mesh is the file itself
+  square.source_file = "scales/square.toml";
+  scales.add(square);
+  const Project p = read_project(test::project_path("five_link_fab.toml").string(), scales);
+  try {
+    fabricate(p, scales, p.design.orientation, {});
+    FAIL("expected a UserError");
+  } catch (const UserError& e) {
+    const std::string msg = e.what();
+    CHECK_THAT(msg, Catch::Contains("scales/square.toml: mesh"));
+    CHECK_THAT(msg, Catch::Contains("does not fit the keyed slot"));
+    CHECK_THAT(msg, Catch::Contains("point (5.00, -5.00, 0.00) mm"));  // a +x corner, to be chamfered
   }
 }
