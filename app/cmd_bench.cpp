@@ -1,7 +1,8 @@
-// `squama bench sim ...`: benchmarks that print JSON.
+// `squama bench sim|rollout ...`: benchmarks that print JSON.
 #include <cstdio>
 
 #include "app/commands.h"
+#include "engine/bench/rollout_bench.h"
 #include "engine/bench/sim_bench.h"
 #include "engine/io/data_dir.h"
 #include "engine/util/user_error.h"
@@ -36,6 +37,28 @@ void add_bench_command(CLI::App& app) {
       std::fprintf(stderr, "bench sim: %d links done\n", n);
     }
     std::printf("%s\n", nlohmann::json{{"results", results}}.dump(2).c_str());
+  });
+  struct RolloutOptions {
+    std::vector<int> workers{1, 2};
+    int steps = 64;
+    int repeats = 2;
+    std::string project;
+  };
+  auto ro = std::make_shared<RolloutOptions>();
+  CLI::App* rollout = bench->add_subcommand("rollout", "Rollout speed on projects/three_link_nav.toml (8 envs)");
+  rollout->add_option("--workers", ro->workers, "Worker counts")->capture_default_str();
+  rollout->add_option("--steps", ro->steps, "Control steps per environment per rollout")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  rollout->add_option("--repeats", ro->repeats, "Rollouts per worker count (best reported)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  rollout->add_option("--project", ro->project, "Project (default: projects/three_link_nav.toml)");
+  rollout->callback([ro] {
+    for (int w : ro->workers)
+      if (w < 1) throw UserError("--workers: each worker count must be >= 1");
+    ScaleLibrary scales = ScaleLibrary::load(default_scales_dir());
+    std::string project = ro->project.empty() ? (data_dir() / "projects/three_link_nav.toml").string() : ro->project;
+    auto results = bench_rollout(project, ro->workers, ro->steps, ro->repeats, scales);
+    std::printf("%s\n", rollout_bench_json(results).dump(2).c_str());
   });
 }
 

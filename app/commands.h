@@ -16,5 +16,7 @@ void add_deploy_command(CLI::App& app);
 void add_scales_import_command(CLI::App& scales);  // under `scales`
 void add_render_command(CLI::App& app);
 void add_gui_command(CLI::App& app);
+void add_train_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 
 }  // namespace squama::app

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   squama::app::add_deploy_command(app);
   squama::app::add_render_command(app);
   squama::app::add_gui_command(app);
+  squama::app::add_train_command(app);
+  squama::app::add_eval_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,25 @@
+// `squama bench rollout`: experience collection speed (rollout/rollout.h) on
+// projects/three_link_nav.toml, 8 environments with a freshly initialized
+// policy, for each requested worker count. Wall time of the whole rollout,
+// best of `repeats`.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/scale/scale_library.h"
+
+namespace squama {
+
+struct RolloutBenchResult {
+  int workers = 0;
+  double control_steps_per_s = 0, sim_steps_per_s = 0;
+  long control_steps = 0;
+};
+
+std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file, const std::vector<int>& workers,
+                                              int steps_per_env, int repeats, const ScaleLibrary& scales);
+nlohmann::json rollout_bench_json(const std::vector<RolloutBenchResult>& results);
+
+}  // namespace squama

@@ -1,0 +1,35 @@
+// A training checkpoint (format "squama-checkpoint-1"), taken between
+// iterations: every parameter, Adam's moments and step count, both
+// normalizers, every random stream (minibatch shuffles, each environment's
+// task and noise streams), the iteration and step counters, the learning
+// curve so far and the configuration it belongs to. Doubles are written with
+// round-trip precision, so a resumed run continues bit for bit.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/learn/ppo_update.h"
+
+namespace squama {
+
+struct CurveRow {
+  int iteration = 0;
+  long long control_steps = 0;
+  double mean_return = 0, success_rate = 0, speed = 0, speed_body_lengths = 0, wall_seconds = 0;
+  int episodes = 0;
+};
+
+std::string curves_csv(const std::vector<CurveRow>& rows);
+
+nlohmann::json checkpoint_json(const PpoConfig& cfg, const PpoState& state, const std::vector<EnvSlot>& slots,
+                               const std::vector<CurveRow>& curves, double wall_seconds);
+// Restores into state/slots/curves (shaped for the same problem). Throws
+// UserError naming `file` and the field when the checkpoint belongs to a
+// different configuration (seed, environments, steps, network sizes).
+void restore_checkpoint(const std::string& file, const nlohmann::json& doc, const PpoConfig& cfg,
+                        PpoState& state, std::vector<EnvSlot>& slots, std::vector<CurveRow>& curves,
+                        double& wall_seconds);
+
+}  // namespace squama

@@ -1,0 +1,47 @@
+// One PPO iteration: collect a rollout, update the normalizers from it,
+// compute GAE, then `epochs` passes of shuffled minibatches, each an Adam
+// step on the clipped loss with the global gradient norm clipped to
+// max_grad_norm; the learning rate anneals linearly to 0 over the iterations.
+#pragma once
+
+#include "engine/learn/adam.h"
+#include "engine/learn/ppo_config.h"
+#include "engine/learn/ppo_loss.h"
+#include "engine/rollout/rollout.h"
+#include "engine/task/nav_summary.h"
+
+namespace squama {
+
+// Everything training carries from one iteration to the next (a checkpoint).
+struct PpoState {
+  ActorCritic ac;
+  AdamState adam;
+  ObsNormalizer obs_norm;
+  RewardScaler rewards;
+  Rng shuffle_rng;
+  int iteration = 0;         // completed iterations
+  long long control_steps = 0;
+};
+
+// Networks initialized from stream (seed, 0); shuffles from stream (seed, 1 << 32).
+PpoState make_ppo_state(const PpoConfig& cfg, int observations, int actions);
+
+struct IterationStats {
+  NavSummary nav;          // over the episodes completed in the rollout
+  PpoLossParts loss;       // of the last minibatch
+  double learning_rate = 0;
+  double grad_norm = 0;    // before clipping, last minibatch
+};
+
+struct PpoScratch {
+  RolloutBuffer buffer;
+  PpoMinibatch mb;
+  PpoLossWorkspace loss_ws;
+  Eigen::VectorXd grad;
+  std::vector<int> order;
+};
+
+IterationStats ppo_iteration(PpoState& state, std::vector<EnvSlot>& slots, const PpoConfig& cfg,
+                             int workers, PpoScratch& scratch);
+
+}  // namespace squama

@@ -1,0 +1,29 @@
+#include "engine/learn/running_stats.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace squama {
+
+void RunningMeanStd::update(const Eigen::Ref<const Eigen::MatrixXd>& batch) {
+  const double n = double(batch.cols());
+  if (n == 0) return;
+  Eigen::VectorXd bmean = batch.rowwise().mean();
+  Eigen::VectorXd bvar = (batch.colwise() - bmean).array().square().rowwise().sum() / n;
+  Eigen::VectorXd delta = bmean - mean;
+  const double total = count + n;
+  mean += delta * (n / total);
+  var = (var * count + bvar * n + delta.cwiseProduct(delta) * (count * n / total)) / total;
+  count = total;
+}
+
+void ObsNormalizer::apply(const double* x, double* out) const {
+  for (int i = 0; i < stats.mean.size(); ++i)
+    out[i] = std::clamp((x[i] - stats.mean[i]) / std::sqrt(stats.var[i] + epsilon), -clip, clip);
+}
+
+double RewardScaler::scale(double reward) const {
+  return std::clamp(reward / std::sqrt(stats.var[0] + epsilon), -clip, clip);
+}
+
+}  // namespace squama

@@ -1,0 +1,44 @@
+// A point-navigation project ready for training or evaluation: the project
+// (with its design applied), its compiled SimModel, and a factory for
+// environments.
+//
+// Each environment compiles its own SimModel: stepping Simulators that share
+// one SimModel from two threads fails in Simbody 3.7 ("State Cache entry was
+// out of date ... Stage Instance"), so sharing across threads is unsafe until
+// engine/sim fixes it. Within a thread the model is shared as designed.
+#pragma once
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/learn/policy_json.h"
+#include "engine/scale/scale_library.h"
+#include "engine/task/point_navigation.h"
+
+namespace squama {
+
+struct NavigationProblem {
+  Project project;
+  std::unique_ptr<SimModel> model;
+  ScaleLibrary scales;
+
+  std::unique_ptr<Environment> make_env() const;
+  ActionScaling action_scaling() const;        // to the joint limits
+  nlohmann::json observation_layout() const;   // deploy/bundle_manifest.h
+};
+
+// Reads the project (and the design file when non-empty). Throws UserError
+// naming the project file when its [task] is not point_navigation.
+NavigationProblem load_navigation_problem(const std::string& project_file, const std::string& design_file,
+                                          const ScaleLibrary& scales);
+
+// trajectory.csv of an evaluation: one row per control step (step -1: after reset)
+//   episode, step, t, head_x, head_y, head_theta, target_x, target_y, targets_reached, <joint>_rad...
+struct NavTrajectory {
+  std::string csv;
+  void record(int episode, int step, const PointNavigation& env);
+};
+NavTrajectory nav_trajectory_header(const Project& project);
+
+}  // namespace squama

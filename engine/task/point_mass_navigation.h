@@ -1,0 +1,34 @@
+// A cheap, Simbody-free stand-in for point navigation: a 2-D point mass
+// (unit mass, linear drag 0.5/s) pushed by a force a in [-1, 1]^2 N, 0.1 s
+// control steps with 10 substeps, goals 1 m away in a random direction
+// (arrival radius 0.1 m), 10 s episodes. Same reward shape as
+// PointNavigation (progress per unit distance plus a bonus of 1 per arrival).
+// Observation: goal - position (2), velocity (2).
+// It tests that PPO learns, in seconds instead of hours.
+#pragma once
+
+#include "engine/task/environment.h"
+#include "engine/util/vec2.h"
+
+namespace squama {
+
+class PointMassNavigation final : public Environment {
+ public:
+  int observation_size() const override { return 4; }
+  int action_size() const override { return 2; }
+  double control_period() const override { return 0.1; }
+  double body_length() const override { return 1.0; }
+  void reset(Rng& rng) override;
+  void observe(double* obs) const override;
+  StepResult step(const double* action, Rng& rng) override;
+  const NavMetrics& metrics() const override { return metrics_; }
+
+ private:
+  void new_goal(Rng& rng);
+  Vec2 pos_, vel_, goal_;
+  double t_ = 0, goal_start_ = 0, distance_ = 0;
+  int steps_ = 0;
+  NavMetrics metrics_;
+};
+
+}  // namespace squama

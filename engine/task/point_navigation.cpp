@@ -1,0 +1,99 @@
+#include "engine/task/point_navigation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace squama {
+
+PointNavigation::PointNavigation(const SimModel& model, const std::vector<double>& orientation,
+                                 std::shared_ptr<const SimModel> owned)
+    : owned_(std::move(owned)), sim_(model), orientation_(orientation) {
+  const Project& p = model.project();
+  links_ = model.link_count();
+  joints_ = model.joint_count();
+  dt_ = model.steps_per_control() * p.sim.time_step;
+  body_length_ = p.total_length();
+  target_distance_ = p.task.target_distance > 0 ? p.task.target_distance : body_length_;
+  arrival_radius_ = p.task.arrival_radius;
+  bonus_ = p.task.arrival_bonus;
+  max_steps_ = std::max(1, int(std::lround(p.task.episode_seconds / dt_)));
+  // The Simulator starts with the project's design; changing the orientation
+  // of a realized state trips a stale Simbody cache entry (Stage Instance), so
+  // only a different design is set, before anything is realized here.
+  if (orientation_ != p.design.orientation) sim_.set_orientations(orientation_);
+}
+
+Vec2 PointNavigation::head() const {
+  sim_.link_poses(poses_);
+  return poses_[0].origin();
+}
+
+void PointNavigation::new_target(Rng& rng) {
+  const double phi = 2.0 * M_PI * rng.uniform();
+  target_ = head() + target_distance_ * Vec2{std::cos(phi), std::sin(phi)};
+  target_start_ = sim_.time();
+  distance_ = target_distance_;
+}
+
+void PointNavigation::reset(Rng& rng) {
+  sim_.reset();
+  sim_.joint_angles(q_);
+  q_prev_ = q_;
+  steps_ = 0;
+  metrics_ = NavMetrics{};
+  new_target(rng);
+}
+
+void PointNavigation::observe(double* obs) const {
+  int k = 0;
+  for (double d : orientation_) obs[k++] = std::cos(d);
+  for (double d : orientation_) obs[k++] = std::sin(d);
+  for (int j = 0; j < joints_; ++j) obs[k++] = q_[j];
+  for (int j = 0; j < joints_; ++j) obs[k++] = (q_[j] - q_prev_[j]) / dt_;
+  sim_.link_poses(poses_);
+  const double c = std::cos(poses_[0].theta), s = std::sin(poses_[0].theta);
+  const Vec2 d = target_ - poses_[0].origin();
+  obs[k++] = c * d.x + s * d.y;
+  obs[k++] = -s * d.x + c * d.y;
+}
+
+void PointNavigation::action_to_targets(const double* action, std::vector<double>& targets) const {
+  const Project& p = sim_.model().project();
+  targets.resize(joints_);
+  for (int j = 0; j < joints_; ++j) {
+    const Joint& jt = p.joints[j];
+    const double a = std::clamp(action[j], -1.0, 1.0);
+    targets[j] = 0.5 * (jt.lower + jt.upper) + 0.5 * (jt.upper - jt.lower) * a;
+  }
+}
+
+StepResult PointNavigation::step(const double* action, Rng& rng) {
+  StepResult r;
+  action_to_targets(action, refs_);
+  sim_.set_targets(refs_);
+  try {
+    sim_.run(sim_.model().steps_per_control());
+  } catch (const SimulationDiverged&) {
+    metrics_.diverged = true;
+    r.terminated = true;
+    return r;
+  }
+  ++steps_;
+  q_prev_.swap(q_);
+  sim_.joint_angles(q_);
+  const double now = norm(target_ - head());
+  r.reward = (distance_ - now) / body_length_;
+  distance_ = now;
+  if (now < arrival_radius_) {
+    r.reward += bonus_;
+    metrics_.targets_reached += 1;
+    metrics_.completed_distance += target_distance_;
+    metrics_.completed_time += sim_.time() - target_start_;
+    new_target(rng);
+  }
+  metrics_.seconds = sim_.time();
+  r.truncated = steps_ >= max_steps_;
+  return r;
+}
+
+}  // namespace squama

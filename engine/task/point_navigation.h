@@ -1,0 +1,64 @@
+// Point navigation (paper Sec. 7) on the Simbody robot. A target is placed
+// target_distance (0: one body length) from the head link's centre in a
+// uniformly random direction, and again from wherever the head is when it
+// arrives (within arrival_radius). The episode lasts episode_seconds.
+//
+// Observation (bundle_manifest.h observation_layout, run.py's order):
+//   cos d_i, sin d_i (links) | q_j [rad] | qdot_j [rad/s] | target in the head frame [m] (2)
+// qdot is the finite difference over the last control period (0 after
+// reset), exactly as the deployment runner computes it from servo readings.
+// Action a_j in [-1, 1]: joint reference q_ref = centre_j + half_range_j a_j,
+// the joint limits' midpoint and half range, held for one control period.
+// Reward per step: progress toward the target in body lengths,
+//   (dist_before - dist_after) / body_length, plus arrival_bonus per arrival
+// (the default 1 equals the progress of one whole target at one body length).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "engine/sim/simulator.h"
+#include "engine/task/environment.h"
+
+namespace squama {
+
+class PointNavigation final : public Environment {
+ public:
+  // `orientation`: the design [rad], one per link. `owned` (optional) keeps
+  // the model alive with the environment (see NavigationProblem::make_env).
+  PointNavigation(const SimModel& model, const std::vector<double>& orientation,
+                  std::shared_ptr<const SimModel> owned = nullptr);
+
+  int observation_size() const override { return 2 * links_ + 2 * joints_ + 2; }
+  int action_size() const override { return joints_; }
+  double control_period() const override { return dt_; }
+  double body_length() const override { return body_length_; }
+  void reset(Rng& rng) override;
+  void observe(double* obs) const override;
+  StepResult step(const double* action, Rng& rng) override;
+  const NavMetrics& metrics() const override { return metrics_; }
+
+  Vec2 head() const;
+  Vec2 target() const { return target_; }
+  const Simulator& simulator() const { return sim_; }
+  // Joint references [rad] for an action (clipped to [-1, 1]).
+  void action_to_targets(const double* action, std::vector<double>& targets) const;
+
+ private:
+  void new_target(Rng& rng);
+
+  std::shared_ptr<const SimModel> owned_;
+  Simulator sim_;
+  std::vector<double> orientation_;
+  int links_ = 0, joints_ = 0;
+  double dt_ = 0.5, body_length_ = 0.3, target_distance_ = 0.3;
+  double arrival_radius_ = 0.05, bonus_ = 1.0;
+  int max_steps_ = 60, steps_ = 0;
+  Vec2 target_;
+  double target_start_ = 0.0, distance_ = 0.0;
+  std::vector<double> q_, q_prev_, refs_;
+  mutable std::vector<LinkPose> poses_;
+  NavMetrics metrics_;
+};
+
+}  // namespace squama

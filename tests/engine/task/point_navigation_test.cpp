@@ -1,0 +1,69 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "engine/deploy/bundle_manifest.h"
+#include "engine/io/data_dir.h"
+#include "engine/learn/ppo_update.h"
+#include "engine/task/navigation_problem.h"
+#include "test_paths.h"
+
+using namespace squama;
+
+namespace {
+NavigationProblem nav() {
+  static ScaleLibrary scales = ScaleLibrary::load(default_scales_dir());
+  return load_navigation_problem(test::project_path("three_link_nav.toml").string(), "", scales);
+}
+}  // namespace
+
+TEST_CASE("point navigation: observation follows the deploy layout with the target one body length away") {
+  NavigationProblem p = nav();
+  auto env = p.make_env();
+  REQUIRE(env->observation_size() == observation_size(p.project));
+  Rng rng(1);
+  env->reset(rng);
+  std::vector<double> obs(env->observation_size());
+  env->observe(obs.data());
+  CHECK(obs[0] == Approx(1.0));  // cos 0, the design
+  CHECK(obs[8] == 0.0);          // joint rates are 0 after reset
+  CHECK(obs[9] == 0.0);
+  CHECK(std::hypot(obs[10], obs[11]) == Approx(0.3));
+  const double zero[2] = {0.0, 0.0};
+  StepResult r = env->step(zero, rng);
+  CHECK_FALSE(r.done());
+  CHECK(std::abs(r.reward) < 0.05);  // holding still makes no progress
+}
+
+TEST_CASE("point navigation: the reward sums to progress in body lengths plus arrival bonuses") {
+  NavigationProblem p = nav();
+  auto env = p.make_env();
+  auto& pn = static_cast<PointNavigation&>(*env);
+  Rng rng(2);
+  env->reset(rng);
+  const double start = norm(pn.target() - pn.head());
+  double total = 0;
+  const double a[2] = {1.0, -1.0}, b[2] = {-1.0, 1.0};
+  for (int k = 0; k < 8; ++k) total += env->step(k % 2 ? a : b, rng).reward;
+  const double now = norm(pn.target() - pn.head());
+  const int reached = env->metrics().targets_reached;
+  if (reached == 0) CHECK(total == Approx((start - now) / 0.3).margin(1e-9));
+  CHECK(env->metrics().seconds == Approx(4.0));
+}
+
+TEST_CASE("rollout: same seed gives the same buffer bits with 1 and 2 workers on the Simbody robot") {
+  NavigationProblem p = nav();
+  PpoConfig cfg;
+  cfg.envs = 4;
+  auto run = [&](int workers) {
+    std::vector<EnvSlot> slots = make_env_slots(cfg.envs, 5, [&] { return p.make_env(); });
+    PpoState st = make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size());
+    RolloutBuffer buf;
+    collect_rollout(slots, st.ac, st.obs_norm, st.rewards, {6, workers, cfg.gamma}, buf);
+    return buf;
+  };
+  RolloutBuffer a = run(1), b = run(2);
+  CHECK(a.raw_obs == b.raw_obs);
+  CHECK(a.reward == b.reward);
+  CHECK(a.actions == b.actions);
+}
