@@ -22,7 +22,7 @@ TEST_CASE("ppo: mean return rises by at least 1 within 10 iterations on the poin
   CHECK(last > first + 1.0);
 }
 
-TEST_CASE("ppo: solves point-mass navigation - 3+ targets per 10 s episode at 90%+ success") {
+TEST_CASE("ppo: solves point-mass navigation - 3+ targets per 10 s episode at 75%+ success") {
   PpoConfig cfg;
   cfg.seed = 5;
   cfg.total_steps = 60 * cfg.batch();  // ~123k steps, seconds of CPU
