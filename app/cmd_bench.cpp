@@ -45,7 +45,8 @@ void add_bench_command(CLI::App& app) {
     std::string project;
   };
   auto ro = std::make_shared<RolloutOptions>();
-  CLI::App* rollout = bench->add_subcommand("rollout", "Rollout speed on projects/three_link_nav.toml (8 envs)");
+  CLI::App* rollout =
+      bench->add_subcommand("rollout", "Rollout speed on projects/three_link_nav.toml (8 envs)");
   rollout->add_option("--workers", ro->workers, "Worker counts")->capture_default_str();
   rollout->add_option("--steps", ro->steps, "Control steps per environment per rollout")
       ->check(CLI::PositiveNumber)->capture_default_str();
@@ -56,7 +57,8 @@ void add_bench_command(CLI::App& app) {
     for (int w : ro->workers)
       if (w < 1) throw UserError("--workers: each worker count must be >= 1");
     ScaleLibrary scales = ScaleLibrary::load(default_scales_dir());
-    std::string project = ro->project.empty() ? (data_dir() / "projects/three_link_nav.toml").string() : ro->project;
+    std::string project =
+        ro->project.empty() ? (data_dir() / "projects/three_link_nav.toml").string() : ro->project;
     auto results = bench_rollout(project, ro->workers, ro->steps, ro->repeats, scales);
     std::printf("%s\n", rollout_bench_json(results).dump(2).c_str());
   });

@@ -1,4 +1,5 @@
-// `squama eval PROJECT (--policy FILE | --baseline zero|random) [--design FILE] --episodes K --seed S --out DIR`
+// `squama eval PROJECT (--policy FILE | --baseline zero|random) [--design FILE] --episodes K --seed
+// S --out DIR`
 #include <cstdio>
 
 #include "app/commands.h"
@@ -16,37 +17,47 @@ void add_eval_command(CLI::App& app) {
     std::uint64_t seed = 1;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("eval", "Evaluate a point-navigation policy; write eval.json and trajectory.csv");
+  CLI::App* cmd = app.add_subcommand(
+      "eval", "Evaluate a point-navigation policy; write eval.json and trajectory.csv");
   cmd->add_option("project", opt->project, "Project TOML file")->required();
   auto* pol = cmd->add_option("--policy", opt->policy, "policy.json from squama train");
-  auto* base = cmd->add_option("--baseline", opt->baseline, "A reference policy instead: zero or random")
-                   ->check(CLI::IsMember({"zero", "random"}));
+  auto* base =
+      cmd->add_option("--baseline", opt->baseline, "A reference policy instead: zero or random")
+          ->check(CLI::IsMember({"zero", "random"}));
   pol->excludes(base);
   cmd->add_option("--design", opt->design, "Design JSON (default: the project's)");
-  cmd->add_option("--episodes", opt->episodes, "Episodes")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--episodes", opt->episodes, "Episodes")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opt->seed, "Seed of the targets")->capture_default_str();
   cmd->add_option("--out", opt->out, "Output directory")->required();
   cmd->add_option("--scales", opt->scales_dir, "Scale library directory");
   cmd->callback([opt] {
-    if (opt->policy.empty() && opt->baseline.empty()) throw UserError("eval: give --policy FILE or --baseline");
+    if (opt->policy.empty() && opt->baseline.empty())
+      throw UserError("eval: give --policy FILE or --baseline");
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
     NavigationProblem p = load_navigation_problem(opt->project, opt->design, scales);
     std::unique_ptr<Environment> env = p.make_env();
     ActionRule rule;
     if (!opt->policy.empty()) {
       Policy policy = load_policy(opt->policy);
-      if (policy.ac.observations() != env->observation_size() || policy.ac.actions() != env->action_size())
-        throw UserError(opt->policy + ": the policy has " + std::to_string(policy.ac.observations()) +
-                        " observations and " + std::to_string(policy.ac.actions()) + " actions; the project needs " +
-                        std::to_string(env->observation_size()) + " and " + std::to_string(env->action_size()));
+      if (policy.ac.observations() != env->observation_size() ||
+          policy.ac.actions() != env->action_size())
+        throw UserError(opt->policy + ": the policy has " +
+                        std::to_string(policy.ac.observations()) + " observations and " +
+                        std::to_string(policy.ac.actions()) + " actions; the project needs " +
+                        std::to_string(env->observation_size()) + " and " +
+                        std::to_string(env->action_size()));
       rule = deterministic_policy(policy);
     } else {
-      rule = opt->baseline == "zero" ? zero_actions() : random_actions(env->action_size(), opt->seed);
+      rule =
+          opt->baseline == "zero" ? zero_actions() : random_actions(env->action_size(), opt->seed);
     }
     NavTrajectory traj = nav_trajectory_header(p.project);
-    Evaluation e = evaluate(*env, rule, opt->episodes, opt->seed, [&](int k, int t, const Environment& en) {
-      traj.record(k, t, static_cast<const PointNavigation&>(en));
-    });
+    Evaluation e =
+        evaluate(*env, rule, opt->episodes, opt->seed, [&](int k, int t, const Environment& en) {
+          traj.record(k, t, static_cast<const PointNavigation&>(en));
+        });
     nlohmann::json j = nav_summary_json(e.summary);
     j["policy"] = opt->policy.empty() ? opt->baseline : opt->policy;
     j["project"] = opt->project;
@@ -54,8 +65,10 @@ void add_eval_command(CLI::App& app) {
     write_file_atomic(opt->out + "/eval.json", j.dump(2) + "\n");
     write_file_atomic(opt->out + "/trajectory.csv", traj.csv);
     const NavSummary& s = e.summary;
-    std::printf("success rate %.3f, %d targets in %d episodes, speed %.4f m/s (%.4f body lengths/s)\n",
-                s.success_rate, s.targets_reached, s.episodes, s.speed, s.speed_body_lengths);
+    std::printf(
+        "success rate %.3f, %d targets in %d episodes, speed %.4f m/s (%.4f body lengths/s), "
+        "net speed %.4f m/s\n",
+        s.success_rate, s.targets_reached, s.episodes, s.speed, s.speed_body_lengths, s.net_speed);
   });
 }
 

@@ -18,15 +18,20 @@ void add_train_command(CLI::App& app) {
     bool resume = false;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("train", "Train a PPO point-navigation policy on a fixed design");
-  cmd->add_option("project", opt->project, "Project TOML file ([task] type = \"point_navigation\")")->required();
-  cmd->add_option("--design", opt->design, "Design JSON {\"orientation_deg\": [...]} (default: the project's)");
-  cmd->add_option("--steps", opt->steps, "Control steps to train (multiple of 2048)")->required()
+  CLI::App* cmd =
+      app.add_subcommand("train", "Train a PPO point-navigation policy on a fixed design");
+  cmd->add_option("project", opt->project, "Project TOML file ([task] type = \"point_navigation\")")
+      ->required();
+  cmd->add_option("--design", opt->design,
+                  "Design JSON {\"orientation_deg\": [...]} (default: the project's)");
+  cmd->add_option("--steps", opt->steps, "Control steps to train (multiple of 2048)")
+      ->required()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str();
   cmd->add_option("--out", opt->out, "Output directory")->required();
   cmd->add_option("--workers", opt->workers, "Rollout threads (default: number of cores)");
-  cmd->add_option("--eval-episodes", opt->eval_episodes, "Episodes for eval.json")->capture_default_str()
+  cmd->add_option("--eval-episodes", opt->eval_episodes, "Episodes for eval.json")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--resume", opt->resume, "Continue from OUT/checkpoint.json");
   cmd->add_option("--scales", opt->scales_dir, "Scale library directory");
@@ -36,7 +41,8 @@ void add_train_command(CLI::App& app) {
     PpoConfig cfg;
     cfg.seed = opt->seed;
     cfg.total_steps = opt->steps;
-    if (cfg.iterations() < 1) throw UserError("--steps: must be at least one batch (2048 control steps)");
+    if (cfg.iterations() < 1)
+      throw UserError("--steps: must be at least one batch (2048 control steps)");
     TrainRunOptions o;
     o.out_dir = opt->out;
     o.resume = opt->resume;
@@ -47,12 +53,15 @@ void add_train_command(CLI::App& app) {
     o.observation_layout = p.observation_layout();
     o.eval_extra = {{"project", opt->project}, {"train_seed", opt->seed}};
     o.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-    std::fprintf(stderr, "training %s: %d iterations of %d control steps on %d workers\n", opt->project.c_str(),
-                 cfg.iterations(), cfg.batch(), o.workers);
-    TrainRunResult r = train_run(cfg, [&p] { return p.make_env(); }, o);
+    std::fprintf(stderr, "training %s: %d iterations of %d control steps on %d workers\n",
+                 opt->project.c_str(), cfg.iterations(), cfg.batch(), o.workers);
+    TrainRunResult r = train_run(
+        cfg, [&p] { return p.make_env(); }, o);
     const NavSummary& s = r.eval.summary;
-    std::printf("eval: success rate %.3f, %d targets in %d episodes, speed %.4f m/s (%.4f body lengths/s)\n",
-                s.success_rate, s.targets_reached, s.episodes, s.speed, s.speed_body_lengths);
+    std::printf(
+        "eval: success rate %.3f, %d targets in %d episodes, speed %.4f m/s (%.4f body lengths/s), "
+        "net speed %.4f m/s\n",
+        s.success_rate, s.targets_reached, s.episodes, s.speed, s.speed_body_lengths, s.net_speed);
     std::printf("wrote %s/policy.json, curves.csv, eval.json, checkpoint.json\n", opt->out.c_str());
   });
 }

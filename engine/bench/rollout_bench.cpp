@@ -7,21 +7,24 @@
 
 namespace squama {
 
-std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file, const std::vector<int>& workers,
-                                              int steps_per_env, int repeats, const ScaleLibrary& scales) {
+std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file,
+                                              const std::vector<int>& workers, int steps_per_env,
+                                              int repeats, const ScaleLibrary& scales) {
   NavigationProblem p = load_navigation_problem(project_file, "", scales);
   PpoConfig cfg;
   cfg.steps_per_env = steps_per_env;
   std::vector<RolloutBenchResult> out;
   for (int n : workers) {
     std::vector<EnvSlot> slots = make_env_slots(cfg.envs, cfg.seed, [&] { return p.make_env(); });
-    PpoState st = make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size());
+    PpoState st =
+        make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size());
     RolloutBuffer buf;
     double best = 1e300;
     for (int r = 0; r < repeats; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
       collect_rollout(slots, st.ac, st.obs_norm, st.rewards, {steps_per_env, n, cfg.gamma}, buf);
-      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      best = std::min(best,
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
     RolloutBenchResult res;
     res.workers = n;

@@ -18,8 +18,9 @@ struct RolloutBenchResult {
   long control_steps = 0;
 };
 
-std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file, const std::vector<int>& workers,
-                                              int steps_per_env, int repeats, const ScaleLibrary& scales);
+std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file,
+                                              const std::vector<int>& workers, int steps_per_env,
+                                              int repeats, const ScaleLibrary& scales);
 nlohmann::json rollout_bench_json(const std::vector<RolloutBenchResult>& results);
 
 }  // namespace squama

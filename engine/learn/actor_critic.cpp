@@ -35,12 +35,14 @@ double gaussian_log_prob(const double* a, const double* mean, const double* log_
 }
 
 void act_mean(const ActorCritic& ac, const double* obs, ActWorkspace& ws, double* mean) {
-  mlp_forward(ac.actor, ac.p(), Eigen::Map<const Eigen::VectorXd>(obs, ac.observations()), ws.actor);
+  mlp_forward(ac.actor, ac.p(), Eigen::Map<const Eigen::VectorXd>(obs, ac.observations()),
+              ws.actor);
   for (int i = 0; i < ac.actions(); ++i) mean[i] = ws.actor.output()(i, 0);
 }
 
 double critic_value(const ActorCritic& ac, const double* obs, ActWorkspace& ws) {
-  mlp_forward(ac.critic, ac.p(), Eigen::Map<const Eigen::VectorXd>(obs, ac.observations()), ws.critic);
+  mlp_forward(ac.critic, ac.p(), Eigen::Map<const Eigen::VectorXd>(obs, ac.observations()),
+              ws.critic);
   return ws.critic.output()(0, 0);
 }
 

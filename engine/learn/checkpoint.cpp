@@ -10,16 +10,21 @@ using nlohmann::json;
 
 namespace {
 
-json vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+json vec(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
-void read_vec(const std::string& file, const json& j, const std::string& field, Eigen::VectorXd& v) {
+void read_vec(const std::string& file, const json& j, const std::string& field,
+              Eigen::VectorXd& v) {
   const auto x = j.get<std::vector<double>>();
   if (x.size() != size_t(v.size()))
     throw_user_error(file, 0, field, fmt::format("has {} values, expected {}", x.size(), v.size()));
   v = Eigen::Map<const Eigen::VectorXd>(x.data(), v.size());
 }
 
-json rms_json(const RunningMeanStd& s) { return {{"mean", vec(s.mean)}, {"var", vec(s.var)}, {"count", s.count}}; }
+json rms_json(const RunningMeanStd& s) {
+  return {{"mean", vec(s.mean)}, {"var", vec(s.var)}, {"count", s.count}};
+}
 
 void read_rms(const std::string& file, const json& j, const std::string& field, RunningMeanStd& s) {
   read_vec(file, j.at("mean"), field + ".mean", s.mean);
@@ -28,29 +33,35 @@ void read_rms(const std::string& file, const json& j, const std::string& field, 
 }
 
 json config_json(const PpoConfig& c) {
-  return {{"seed", c.seed}, {"total_steps", c.total_steps}, {"envs", c.envs},
-          {"steps_per_env", c.steps_per_env}, {"hidden", c.hidden}};
+  return {{"seed", c.seed},
+          {"total_steps", c.total_steps},
+          {"envs", c.envs},
+          {"steps_per_env", c.steps_per_env},
+          {"hidden", c.hidden}};
 }
 
 }  // namespace
 
 std::string curves_csv(const std::vector<CurveRow>& rows) {
   std::string out =
-      "iteration,control_steps,mean_return,success_rate,speed_m_s,speed_body_lengths_s,episodes,wall_seconds\n";
+      "iteration,control_steps,mean_return,success_rate,speed_m_s,speed_body_lengths_s,episodes,"
+      "wall_seconds\n";
   for (const CurveRow& r : rows)
-    out += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.3f}\n", r.iteration, r.control_steps,
-                       r.mean_return, r.success_rate, r.speed, r.speed_body_lengths, r.episodes, r.wall_seconds);
+    out += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.3f}\n", r.iteration,
+                       r.control_steps, r.mean_return, r.success_rate, r.speed,
+                       r.speed_body_lengths, r.episodes, r.wall_seconds);
   return out;
 }
 
 json checkpoint_json(const PpoConfig& cfg, const PpoState& s, const std::vector<EnvSlot>& slots,
                      const std::vector<CurveRow>& curves, double wall_seconds) {
   json rng_envs = json::array();
-  for (const EnvSlot& e : slots) rng_envs.push_back({{"task", e.task_rng.state()}, {"noise", e.noise_rng.state()}});
+  for (const EnvSlot& e : slots)
+    rng_envs.push_back({{"task", e.task_rng.state()}, {"noise", e.noise_rng.state()}});
   json rows = json::array();
   for (const CurveRow& r : curves)
-    rows.push_back({r.iteration, r.control_steps, r.mean_return, r.success_rate, r.speed, r.speed_body_lengths,
-                    r.episodes, r.wall_seconds});
+    rows.push_back({r.iteration, r.control_steps, r.mean_return, r.success_rate, r.speed,
+                    r.speed_body_lengths, r.episodes, r.wall_seconds});
   return {{"format", "squama-checkpoint-1"},
           {"config", config_json(cfg)},
           {"iteration", s.iteration},
@@ -65,17 +76,20 @@ json checkpoint_json(const PpoConfig& cfg, const PpoState& s, const std::vector<
 }
 
 void restore_checkpoint(const std::string& file, const json& doc, const PpoConfig& cfg, PpoState& s,
-                        std::vector<EnvSlot>& slots, std::vector<CurveRow>& curves, double& wall_seconds) {
+                        std::vector<EnvSlot>& slots, std::vector<CurveRow>& curves,
+                        double& wall_seconds) {
   try {
     if (doc.value("format", "") != "squama-checkpoint-1")
       throw_user_error(file, 0, "format", "must be \"squama-checkpoint-1\"");
     const json want = config_json(cfg);
     for (auto it = want.begin(); it != want.end(); ++it)
       if (doc.at("config").at(it.key()) != it.value())
-        throw_user_error(file, 0, "config." + it.key(),
-                         fmt::format("the checkpoint was made with {}, this run asks for {} (resume with the same "
-                                     "options, or use a new --out)",
-                                     doc["config"][it.key()].dump(), it.value().dump()));
+        throw_user_error(
+            file, 0, "config." + it.key(),
+            fmt::format(
+                "the checkpoint was made with {}, this run asks for {} (resume with the same "
+                "options, or use a new --out)",
+                doc["config"][it.key()].dump(), it.value().dump()));
     s.iteration = doc.at("iteration").get<int>();
     s.control_steps = doc.at("control_steps").get<long long>();
     wall_seconds = doc.at("wall_seconds").get<double>();
@@ -87,15 +101,17 @@ void restore_checkpoint(const std::string& file, const json& doc, const PpoConfi
     read_rms(file, doc.at("return_rms"), "return_rms", s.rewards.stats);
     s.shuffle_rng.set_state(doc.at("rng").at("shuffle").get<Rng::State>());
     const json& envs = doc["rng"].at("envs");
-    if (envs.size() != slots.size()) throw_user_error(file, 0, "rng.envs", "one entry per environment");
+    if (envs.size() != slots.size())
+      throw_user_error(file, 0, "rng.envs", "one entry per environment");
     for (size_t e = 0; e < slots.size(); ++e) {
       slots[e].task_rng.set_state(envs[e].at("task").get<Rng::State>());
       slots[e].noise_rng.set_state(envs[e].at("noise").get<Rng::State>());
     }
     curves.clear();
     for (const json& r : doc.at("curves"))
-      curves.push_back({r.at(0).get<int>(), r.at(1).get<long long>(), r.at(2).get<double>(), r.at(3).get<double>(),
-                        r.at(4).get<double>(), r.at(5).get<double>(), r.at(7).get<double>(), r.at(6).get<int>()});
+      curves.push_back({r.at(0).get<int>(), r.at(1).get<long long>(), r.at(2).get<double>(),
+                        r.at(3).get<double>(), r.at(4).get<double>(), r.at(5).get<double>(),
+                        r.at(7).get<double>(), r.at(6).get<int>()});
   } catch (const json::exception& e) {
     throw_user_error(file, 0, "checkpoint", e.what());
   }

@@ -23,7 +23,8 @@ struct CurveRow {
 
 std::string curves_csv(const std::vector<CurveRow>& rows);
 
-nlohmann::json checkpoint_json(const PpoConfig& cfg, const PpoState& state, const std::vector<EnvSlot>& slots,
+nlohmann::json checkpoint_json(const PpoConfig& cfg, const PpoState& state,
+                               const std::vector<EnvSlot>& slots,
                                const std::vector<CurveRow>& curves, double wall_seconds);
 // Restores into state/slots/curves (shaped for the same problem). Throws
 // UserError naming `file` and the field when the checkpoint belongs to a

@@ -17,7 +17,8 @@ namespace squama {
 // Maps a raw (unnormalized) observation to an action in [-1, 1]^J.
 using ActionRule = std::function<void(const double* obs, double* action)>;
 
-ActionRule deterministic_policy(const Policy& policy);  // keeps its own workspace; copies the policy
+ActionRule deterministic_policy(
+    const Policy& policy);  // keeps its own workspace; copies the policy
 ActionRule zero_actions();
 ActionRule random_actions(int actions, std::uint64_t seed);  // uniform in [-1, 1]
 

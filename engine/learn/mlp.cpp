@@ -22,7 +22,8 @@ MlpLayout make_mlp_layout(const std::vector<int>& sizes, int offset) {
   return m;
 }
 
-void mlp_init_orthogonal(const MlpLayout& m, double* p, Rng& rng, double hidden_gain, double output_gain) {
+void mlp_init_orthogonal(const MlpLayout& m, double* p, Rng& rng, double hidden_gain,
+                         double output_gain) {
   for (int l = 0; l < m.layers(); ++l) {
     const int rows = m.sizes[l + 1], cols = m.sizes[l];
     const int big = std::max(rows, cols), small = std::min(rows, cols);
@@ -59,8 +60,8 @@ void mlp_forward(const MlpLayout& m, const double* p, const Eigen::Ref<const Eig
   }
 }
 
-void mlp_backward(const MlpLayout& m, const double* p, const Eigen::Ref<const Eigen::MatrixXd>& d_out,
-                  MlpCache& c, double* grad) {
+void mlp_backward(const MlpLayout& m, const double* p,
+                  const Eigen::Ref<const Eigen::MatrixXd>& d_out, MlpCache& c, double* grad) {
   const int n = m.layers();
   SQUAMA_ASSERT(static_cast<int>(c.act.size()) == n + 1, "mlp_backward needs a forward pass first");
   c.delta.resize(n + 1);

@@ -16,11 +16,11 @@
 namespace squama {
 
 struct MlpLayout {
-  std::vector<int> sizes;   // input, hidden..., output
-  std::vector<int> w_off;   // per layer: offset of W (out x in, column-major)
-  std::vector<int> b_off;   // per layer: offset of b (out)
-  int offset = 0;           // first parameter in the flat vector
-  int count = 0;            // number of parameters
+  std::vector<int> sizes;  // input, hidden..., output
+  std::vector<int> w_off;  // per layer: offset of W (out x in, column-major)
+  std::vector<int> b_off;  // per layer: offset of b (out)
+  int offset = 0;          // first parameter in the flat vector
+  int count = 0;           // number of parameters
 
   int layers() const { return static_cast<int>(sizes.size()) - 1; }
   int inputs() const { return sizes.front(); }
@@ -41,7 +41,8 @@ inline ConstBias mlp_bias(const MlpLayout& m, const double* p, int l) {
 
 // Orthogonal weights (hidden layers gain `hidden_gain`, output `output_gain`),
 // zero biases: CleanRL's layer_init.
-void mlp_init_orthogonal(const MlpLayout& m, double* p, Rng& rng, double hidden_gain, double output_gain);
+void mlp_init_orthogonal(const MlpLayout& m, double* p, Rng& rng, double hidden_gain,
+                         double output_gain);
 
 struct MlpCache {
   std::vector<Eigen::MatrixXd> act;    // act[0] input, act[l] layer outputs (tanh applied)
@@ -54,7 +55,7 @@ void mlp_forward(const MlpLayout& m, const double* p, const Eigen::Ref<const Eig
                  MlpCache& cache);
 // Adds dLoss/dparams to grad (same flat indexing as p), given dLoss/doutput
 // (outputs x B) for the batch of the last mlp_forward on `cache`.
-void mlp_backward(const MlpLayout& m, const double* p, const Eigen::Ref<const Eigen::MatrixXd>& d_out,
-                  MlpCache& cache, double* grad);
+void mlp_backward(const MlpLayout& m, const double* p,
+                  const Eigen::Ref<const Eigen::MatrixXd>& d_out, MlpCache& cache, double* grad);
 
 }  // namespace squama

@@ -30,21 +30,27 @@ json layers_json(const MlpLayout& m, const double* p) {
   return layers;
 }
 
-std::vector<int> layer_sizes(const std::string& file, const json& layers, const std::string& where) {
-  if (!layers.is_array() || layers.empty()) throw_user_error(file, 0, where, "must be a non-empty array");
+std::vector<int> layer_sizes(const std::string& file, const json& layers,
+                             const std::string& where) {
+  if (!layers.is_array() || layers.empty())
+    throw_user_error(file, 0, where, "must be a non-empty array");
   std::vector<int> sizes;
   for (size_t l = 0; l < layers.size(); ++l) {
     const json& w = layers[l].at("weights");
     if (!w.is_array() || w.empty() || !w[0].is_array())
-      throw_user_error(file, 0, fmt::format("{}[{}].weights", where, l), "must be an array of rows");
-    if (l == 0) sizes.push_back(int(w[0].size()));
+      throw_user_error(file, 0, fmt::format("{}[{}].weights", where, l),
+                       "must be an array of rows");
+    if (l == 0)
+      sizes.push_back(int(w[0].size()));
     else if (int(w[0].size()) != sizes.back())
       throw_user_error(file, 0, fmt::format("{}[{}].weights", where, l),
-                       fmt::format("rows have {} inputs, the previous layer has {} outputs", w[0].size(), sizes.back()));
+                       fmt::format("rows have {} inputs, the previous layer has {} outputs",
+                                   w[0].size(), sizes.back()));
     const bool last = l + 1 == layers.size();
     if (layers[l].value("activation", "") != (last ? "linear" : "tanh"))
-      throw_user_error(file, 0, fmt::format("{}[{}].activation", where, l),
-                       last ? "squama policies end with a linear layer" : "hidden layers must be tanh");
+      throw_user_error(
+          file, 0, fmt::format("{}[{}].activation", where, l),
+          last ? "squama policies end with a linear layer" : "hidden layers must be tanh");
     sizes.push_back(int(w.size()));
   }
   return sizes;
@@ -89,11 +95,13 @@ Policy read_policy_json(const std::string& file, const json& doc) {
     out.ac = make_actor_critic(sizes.front(), sizes.back(), hidden);
     read_layers(doc["layers"], out.ac.actor, out.ac.params.data());
     if (doc.contains("log_std"))
-      for (int j = 0; j < out.ac.actions(); ++j) out.ac.params[out.ac.log_std_off + j] = doc["log_std"].at(j).get<double>();
+      for (int j = 0; j < out.ac.actions(); ++j)
+        out.ac.params[out.ac.log_std_off + j] = doc["log_std"].at(j).get<double>();
     if (doc.contains("critic")) {
       std::vector<int> cs = layer_sizes(file, doc["critic"].at("layers"), "critic.layers");
       if (cs != std::vector<int>(out.ac.critic.sizes))
-        throw_user_error(file, 0, "critic.layers", "must mirror the actor's hidden sizes with one output");
+        throw_user_error(file, 0, "critic.layers",
+                         "must mirror the actor's hidden sizes with one output");
       read_layers(doc["critic"]["layers"], out.ac.critic, out.ac.params.data());
     }
     const json& obs = doc.at("observation");
@@ -110,17 +118,22 @@ Policy read_policy_json(const std::string& file, const json& doc) {
     out.obs_norm.epsilon = obs.value("epsilon", 1e-8);
     out.action.scale = doc.at("action").at("scale").get<std::vector<double>>();
     out.action.offset = doc.at("action").at("offset").get<std::vector<double>>();
-    if (int(out.action.scale.size()) != out.ac.actions() || int(out.action.offset.size()) != out.ac.actions())
-      throw_user_error(file, 0, "action", fmt::format("scale and offset need {} values", out.ac.actions()));
+    if (int(out.action.scale.size()) != out.ac.actions() ||
+        int(out.action.offset.size()) != out.ac.actions())
+      throw_user_error(file, 0, "action",
+                       fmt::format("scale and offset need {} values", out.ac.actions()));
     return out;
   } catch (const json::exception& e) {
     throw_user_error(file, 0, "policy", e.what());
   }
 }
 
-Policy load_policy(const std::string& file) { return read_policy_json(file, parse_json_text(file, read_file(file))); }
+Policy load_policy(const std::string& file) {
+  return read_policy_json(file, parse_json_text(file, read_file(file)));
+}
 
-ActionScaling joint_limit_scaling(const std::vector<double>& lower, const std::vector<double>& upper) {
+ActionScaling joint_limit_scaling(const std::vector<double>& lower,
+                                  const std::vector<double>& upper) {
   ActionScaling s;
   for (size_t j = 0; j < lower.size(); ++j) {
     s.offset.push_back(0.5 * (lower[j] + upper[j]));

@@ -25,8 +25,8 @@ struct Policy {
   ActionScaling action;
 };
 
-nlohmann::json policy_json(const ActorCritic& ac, const ObsNormalizer& obs_norm, const ActionScaling& action,
-                           const nlohmann::json& observation_layout);
+nlohmann::json policy_json(const ActorCritic& ac, const ObsNormalizer& obs_norm,
+                           const ActionScaling& action, const nlohmann::json& observation_layout);
 
 // Reads what policy_json writes (the critic and log_std are optional: a
 // policy from elsewhere then acts deterministically). Throws UserError naming
@@ -35,6 +35,7 @@ Policy read_policy_json(const std::string& file, const nlohmann::json& doc);
 Policy load_policy(const std::string& file);
 
 // Action scaling to the joint limits: offset = midpoint, scale = half range.
-ActionScaling joint_limit_scaling(const std::vector<double>& lower, const std::vector<double>& upper);
+ActionScaling joint_limit_scaling(const std::vector<double>& lower,
+                                  const std::vector<double>& upper);
 
 }  // namespace squama

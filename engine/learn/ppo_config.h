@@ -15,7 +15,7 @@ struct PpoConfig {
   std::uint64_t seed = 1;
   long long total_steps = 1'000'000;  // control steps over all envs
   int envs = 8;
-  int steps_per_env = 256;           // per rollout; batch = envs * steps_per_env
+  int steps_per_env = 256;  // per rollout; batch = envs * steps_per_env
   int epochs = 10;
   int minibatches = 32;
   double learning_rate = 3e-4;

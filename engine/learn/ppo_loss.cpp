@@ -15,7 +15,8 @@ PpoLossParts ppo_loss(const ActorCritic& ac, const PpoConfig& cfg, const PpoMini
   ws.adv = mb.advantage;
   if (cfg.norm_adv && m > 1) {
     const double mean = ws.adv.mean();
-    const double sd = std::sqrt((ws.adv.array() - mean).square().sum() / (m - 1));  // unbiased, as torch
+    const double sd =
+        std::sqrt((ws.adv.array() - mean).square().sum() / (m - 1));  // unbiased, as torch
     ws.adv = (ws.adv.array() - mean) / (sd + 1e-8);
   }
 
@@ -26,7 +27,8 @@ PpoLossParts ppo_loss(const ActorCritic& ac, const PpoConfig& cfg, const PpoMini
   ws.d_mean.resize(na, m);
   Eigen::VectorXd d_log_std = Eigen::VectorXd::Zero(na);
   for (int i = 0; i < m; ++i) {
-    const double lp = gaussian_log_prob(mb.actions.col(i).data(), mean.col(i).data(), log_std.data(), na);
+    const double lp =
+        gaussian_log_prob(mb.actions.col(i).data(), mean.col(i).data(), log_std.data(), na);
     const double log_ratio = lp - mb.old_logp[i];
     const double ratio = std::exp(log_ratio);
     const double a = ws.adv[i];

@@ -14,7 +14,7 @@
 
 namespace squama {
 
-struct PpoMinibatch {  // one column / entry per sample
+struct PpoMinibatch {       // one column / entry per sample
   Eigen::MatrixXd obs;      // normalized observations (obs x M)
   Eigen::MatrixXd actions;  // sampled (unclipped) actions (act x M)
   Eigen::VectorXd old_logp, advantage, ret, old_value;

@@ -24,7 +24,8 @@ PpoState make_ppo_state(const PpoConfig& cfg, int observations, int actions) {
 
 namespace {
 
-void gather(const RolloutBuffer& b, const std::vector<int>& order, int from, int count, PpoMinibatch& mb) {
+void gather(const RolloutBuffer& b, const std::vector<int>& order, int from, int count,
+            PpoMinibatch& mb) {
   mb.obs.resize(b.obs.rows(), count);
   mb.actions.resize(b.actions.rows(), count);
   for (Eigen::VectorXd* v : {&mb.old_logp, &mb.advantage, &mb.ret, &mb.old_value}) v->resize(count);
@@ -41,15 +42,16 @@ void gather(const RolloutBuffer& b, const std::vector<int>& order, int from, int
 
 }  // namespace
 
-IterationStats ppo_iteration(PpoState& st, std::vector<EnvSlot>& slots, const PpoConfig& cfg, int workers,
-                             PpoScratch& x) {
+IterationStats ppo_iteration(PpoState& st, std::vector<EnvSlot>& slots, const PpoConfig& cfg,
+                             int workers, PpoScratch& x) {
   IterationStats out;
   const int iterations = std::max(1, cfg.iterations());
   const double frac = cfg.anneal_lr ? 1.0 - double(st.iteration) / iterations : 1.0;
   out.learning_rate = frac * cfg.learning_rate;
 
   RolloutBuffer& b = x.buffer;
-  collect_rollout(slots, st.ac, st.obs_norm, st.rewards, {cfg.steps_per_env, workers, cfg.gamma}, b);
+  collect_rollout(slots, st.ac, st.obs_norm, st.rewards, {cfg.steps_per_env, workers, cfg.gamma},
+                  b);
   const int n = b.envs * b.steps;
   st.obs_norm.stats.update(b.raw_obs);
   st.rewards.stats.update(b.raw_return.transpose());
@@ -58,8 +60,9 @@ IterationStats ppo_iteration(PpoState& st, std::vector<EnvSlot>& slots, const Pp
   b.ret.resize(n);
   for (int e = 0; e < b.envs; ++e) {
     const int at = e * b.steps;
-    compute_gae(b.steps, b.reward.data() + at, b.value.data() + at, b.done.data() + at, b.last_value[e],
-                cfg.gamma, cfg.gae_lambda, b.advantage.data() + at, b.ret.data() + at);
+    compute_gae(b.steps, b.reward.data() + at, b.value.data() + at, b.done.data() + at,
+                b.last_value[e], cfg.gamma, cfg.gae_lambda, b.advantage.data() + at,
+                b.ret.data() + at);
   }
 
   std::vector<NavMetrics> metrics;
@@ -74,7 +77,8 @@ IterationStats ppo_iteration(PpoState& st, std::vector<EnvSlot>& slots, const Pp
   const int mbsize = std::max(1, n / cfg.minibatches);
   for (int epoch = 0; epoch < cfg.epochs; ++epoch) {
     std::iota(x.order.begin(), x.order.end(), 0);
-    for (int i = n - 1; i > 0; --i) std::swap(x.order[i], x.order[st.shuffle_rng.below(std::uint64_t(i) + 1)]);
+    for (int i = n - 1; i > 0; --i)
+      std::swap(x.order[i], x.order[st.shuffle_rng.below(std::uint64_t(i) + 1)]);
     for (int from = 0; from + mbsize <= n; from += mbsize) {
       gather(b, x.order, from, mbsize, x.mb);
       out.loss = ppo_loss(st.ac, cfg, x.mb, x.loss_ws, x.grad);

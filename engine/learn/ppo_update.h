@@ -19,7 +19,7 @@ struct PpoState {
   ObsNormalizer obs_norm;
   RewardScaler rewards;
   Rng shuffle_rng;
-  int iteration = 0;         // completed iterations
+  int iteration = 0;  // completed iterations
   long long control_steps = 0;
 };
 
@@ -27,10 +27,10 @@ struct PpoState {
 PpoState make_ppo_state(const PpoConfig& cfg, int observations, int actions);
 
 struct IterationStats {
-  NavSummary nav;          // over the episodes completed in the rollout
-  PpoLossParts loss;       // of the last minibatch
+  NavSummary nav;     // over the episodes completed in the rollout
+  PpoLossParts loss;  // of the last minibatch
   double learning_rate = 0;
-  double grad_norm = 0;    // before clipping, last minibatch
+  double grad_norm = 0;  // before clipping, last minibatch
 };
 
 struct PpoScratch {

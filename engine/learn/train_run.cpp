@@ -10,22 +10,26 @@
 
 namespace squama {
 
-TrainRunResult train_run(const PpoConfig& cfg, const std::function<std::unique_ptr<Environment>()>& make_env,
+TrainRunResult train_run(const PpoConfig& cfg,
+                         const std::function<std::unique_ptr<Environment>()>& make_env,
                          const TrainRunOptions& opt) {
   namespace fs = std::filesystem;
   std::vector<EnvSlot> slots = make_env_slots(cfg.envs, cfg.seed, make_env);
-  TrainRunResult out{make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size()), {}, {}};
+  TrainRunResult out{
+      make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size()), {}, {}};
   PpoState& st = out.state;
   double wall = 0.0;
   const fs::path dir(opt.out_dir);
   const fs::path ckpt = dir / "checkpoint.json";
   if (opt.resume && fs::exists(ckpt)) {
     const std::string file = ckpt.string();
-    restore_checkpoint(file, parse_json_text(file, read_file(ckpt)), cfg, st, slots, out.curves, wall);
+    restore_checkpoint(file, parse_json_text(file, read_file(ckpt)), cfg, st, slots, out.curves,
+                       wall);
   }
   auto write_policy = [&] {
-    write_file_atomic(dir / "policy.json",
-                      policy_json(st.ac, st.obs_norm, opt.action, opt.observation_layout).dump(1) + "\n");
+    write_file_atomic(
+        dir / "policy.json",
+        policy_json(st.ac, st.obs_norm, opt.action, opt.observation_layout).dump(1) + "\n");
   };
   PpoScratch scratch;
   const int iterations = cfg.iterations();
@@ -45,10 +49,11 @@ TrainRunResult train_run(const PpoConfig& cfg, const std::function<std::unique_p
     }
     if (opt.progress) {
       const double eta = wall / st.iteration * (iterations - st.iteration);
-      opt.progress(fmt::format("iter {}/{}  steps {}  return {:.3f}  success {:.2f}  speed {:.4f} m/s  "
-                               "lr {:.2e}  wall {:.0f} s  ETA {:.0f} s",
-                               st.iteration, iterations, st.control_steps, n.mean_return, n.success_rate, n.speed,
-                               it.learning_rate, wall, eta));
+      opt.progress(
+          fmt::format("iter {}/{}  steps {}  return {:.3f}  success {:.2f}  speed {:.4f} m/s  "
+                      "lr {:.2e}  wall {:.0f} s  ETA {:.0f} s",
+                      st.iteration, iterations, st.control_steps, n.mean_return, n.success_rate,
+                      n.speed, it.learning_rate, wall, eta));
     }
   }
   out.finished = st.iteration >= iterations;

@@ -21,11 +21,11 @@ struct TrainRunOptions {
   bool resume = false;
   int workers = 1;
   int eval_episodes = 16;
-  std::uint64_t eval_seed = 0;                      // eval.json episodes
-  ActionScaling action;                             // written into policy.json
+  std::uint64_t eval_seed = 0;  // eval.json episodes
+  ActionScaling action;         // written into policy.json
   nlohmann::json observation_layout = nlohmann::json::array();
   nlohmann::json eval_extra = nlohmann::json::object();  // merged into eval.json
-  std::function<void(const std::string&)> progress;  // one line per iteration
+  std::function<void(const std::string&)> progress;      // one line per iteration
   int stop_after = 0;  // > 0: stop after this many iterations of this call (tests)
 };
 
@@ -36,7 +36,8 @@ struct TrainRunResult {
   bool finished = false;
 };
 
-TrainRunResult train_run(const PpoConfig& cfg, const std::function<std::unique_ptr<Environment>()>& make_env,
+TrainRunResult train_run(const PpoConfig& cfg,
+                         const std::function<std::unique_ptr<Environment>()>& make_env,
                          const TrainRunOptions& opt);
 
 }  // namespace squama

@@ -12,11 +12,14 @@ std::vector<EnvSlot> make_env_slots(int envs, std::uint64_t seed,
                                     const std::function<std::unique_ptr<Environment>()>& make_env) {
   std::vector<EnvSlot> slots;
   for (int e = 0; e < envs; ++e)
-    slots.push_back({make_env(), Rng(seed, 2 * std::uint64_t(e) + 1), Rng(seed, 2 * std::uint64_t(e) + 2)});
+    slots.push_back(
+        {make_env(), Rng(seed, 2 * std::uint64_t(e) + 1), Rng(seed, 2 * std::uint64_t(e) + 2)});
   return slots;
 }
 
-int default_workers() { return std::max(1u, std::thread::hardware_concurrency()); }
+int default_workers() {
+  return std::max(1u, std::thread::hardware_concurrency());
+}
 
 void parallel_blocks(int n, int workers, const std::function<void(int, int)>& fn) {
   workers = std::max(1, std::min(workers, n));
@@ -45,7 +48,8 @@ struct EnvScratch {
 };
 
 void roll_env(EnvSlot& slot, int e, const ActorCritic& ac, const ObsNormalizer& obs_norm,
-              const RewardScaler& rewards, const RolloutSettings& s, RolloutBuffer& buf, EnvScratch& x) {
+              const RewardScaler& rewards, const RolloutSettings& s, RolloutBuffer& buf,
+              EnvScratch& x) {
   Environment& env = *slot.env;
   const int no = env.observation_size(), na = env.action_size();
   x.raw.resize(no);
@@ -66,7 +70,8 @@ void roll_env(EnvSlot& slot, int e, const ActorCritic& ac, const ObsNormalizer& 
     obs_norm.apply(buf.raw_obs.col(i).data(), buf.obs.col(i).data());
     act_mean(ac, buf.obs.col(i).data(), x.ws, x.mean.data());
     buf.value[i] = critic_value(ac, buf.obs.col(i).data(), x.ws);
-    for (int j = 0; j < na; ++j) buf.actions(j, i) = x.mean[j] + std::exp(log_std[j]) * slot.noise_rng.normal();
+    for (int j = 0; j < na; ++j)
+      buf.actions(j, i) = x.mean[j] + std::exp(log_std[j]) * slot.noise_rng.normal();
     buf.logp[i] = gaussian_log_prob(buf.actions.col(i).data(), x.mean.data(), log_std.data(), na);
     const StepResult r = env.step(buf.actions.col(i).data(), slot.task_rng);
     episode_return += r.reward;
@@ -89,8 +94,9 @@ void roll_env(EnvSlot& slot, int e, const ActorCritic& ac, const ObsNormalizer& 
 
 }  // namespace
 
-void collect_rollout(std::vector<EnvSlot>& slots, const ActorCritic& ac, const ObsNormalizer& obs_norm,
-                     const RewardScaler& rewards, const RolloutSettings& s, RolloutBuffer& buf) {
+void collect_rollout(std::vector<EnvSlot>& slots, const ActorCritic& ac,
+                     const ObsNormalizer& obs_norm, const RewardScaler& rewards,
+                     const RolloutSettings& s, RolloutBuffer& buf) {
   const int envs = static_cast<int>(slots.size());
   SQUAMA_ASSERT(envs > 0, "a rollout needs environments");
   const int no = slots[0].env->observation_size(), na = slots[0].env->action_size();
@@ -105,10 +111,12 @@ void collect_rollout(std::vector<EnvSlot>& slots, const ActorCritic& ac, const O
   buf.done.assign(n, 0);
   std::vector<EnvScratch> scratch(envs);
   parallel_blocks(envs, s.workers, [&](int begin, int end) {
-    for (int e = begin; e < end; ++e) roll_env(slots[e], e, ac, obs_norm, rewards, s, buf, scratch[e]);
+    for (int e = begin; e < end; ++e)
+      roll_env(slots[e], e, ac, obs_norm, rewards, s, buf, scratch[e]);
   });
   buf.episodes.clear();
-  for (auto& x : scratch) buf.episodes.insert(buf.episodes.end(), x.episodes.begin(), x.episodes.end());
+  for (auto& x : scratch)
+    buf.episodes.insert(buf.episodes.end(), x.episodes.begin(), x.episodes.end());
 }
 
 }  // namespace squama

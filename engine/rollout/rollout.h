@@ -55,8 +55,9 @@ struct RolloutSettings {
 
 // Fills `buf` (resized as needed) with one rollout of every slot, sampling
 // actions from the Gaussian policy. Advantages are not computed here.
-void collect_rollout(std::vector<EnvSlot>& slots, const ActorCritic& ac, const ObsNormalizer& obs_norm,
-                     const RewardScaler& rewards, const RolloutSettings& settings, RolloutBuffer& buf);
+void collect_rollout(std::vector<EnvSlot>& slots, const ActorCritic& ac,
+                     const ObsNormalizer& obs_norm, const RewardScaler& rewards,
+                     const RolloutSettings& settings, RolloutBuffer& buf);
 
 // Runs fn(begin, end) over [0, n) split into `workers` contiguous blocks on
 // threads (the caller's thread does the first block); rethrows the first error.

@@ -2,17 +2,19 @@
 
 namespace squama {
 
-NavSummary summarize_navigation(const std::vector<NavMetrics>& metrics, const std::vector<double>& returns,
-                                double body_length) {
+NavSummary summarize_navigation(const std::vector<NavMetrics>& metrics,
+                                const std::vector<double>& returns, double body_length) {
   NavSummary s;
   s.episodes = static_cast<int>(metrics.size());
-  double distance = 0, time = 0;
+  double distance = 0, time = 0, seconds = 0;
   for (const NavMetrics& m : metrics) {
     s.targets_reached += m.targets_reached;
     s.diverged += m.diverged ? 1 : 0;
     distance += m.completed_distance;
     time += m.completed_time;
+    seconds += m.seconds;
   }
+  if (seconds > 0) s.net_speed = distance / seconds;
   for (double r : returns) s.mean_return += r;
   if (!returns.empty()) s.mean_return /= double(returns.size());
   if (s.episodes > 0) {
@@ -33,6 +35,7 @@ nlohmann::json nav_summary_json(const NavSummary& s) {
           {"success_rate", s.success_rate},
           {"speed_m_s", s.speed},
           {"speed_body_lengths_s", s.speed_body_lengths},
+          {"net_speed_m_s", s.net_speed},
           {"mean_return", s.mean_return},
           {"diverged_episodes", s.diverged}};
 }

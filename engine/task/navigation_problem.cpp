@@ -23,15 +23,20 @@ std::unique_ptr<Environment> NavigationProblem::make_env() const {
   return std::make_unique<PointNavigation>(*own, project.design.orientation, own);
 }
 
-nlohmann::json NavigationProblem::observation_layout() const { return squama::observation_layout(project); }
+nlohmann::json NavigationProblem::observation_layout() const {
+  return squama::observation_layout(project);
+}
 
-NavigationProblem load_navigation_problem(const std::string& project_file, const std::string& design_file,
+NavigationProblem load_navigation_problem(const std::string& project_file,
+                                          const std::string& design_file,
                                           const ScaleLibrary& scales) {
   NavigationProblem p;
   p.project = read_project(project_file, scales);
   if (p.project.task.type != TaskType::point_navigation)
-    throw_user_error(project_file, 0, "task.type", "must be \"point_navigation\" to train or evaluate a policy");
-  if (p.project.joints.empty()) throw_user_error(project_file, 0, "joint", "a policy needs at least one joint");
+    throw_user_error(project_file, 0, "task.type",
+                     "must be \"point_navigation\" to train or evaluate a policy");
+  if (p.project.joints.empty())
+    throw_user_error(project_file, 0, "joint", "a policy needs at least one joint");
   if (!design_file.empty()) apply_design_file(design_file, p.project);
   p.scales = scales;
   p.model = std::make_unique<SimModel>(p.project, scales);
@@ -51,9 +56,9 @@ void NavTrajectory::record(int episode, int step, const PointNavigation& env) {
   std::vector<double> q;
   env.simulator().link_poses(poses);
   env.simulator().joint_angles(q);
-  csv += fmt::format("{},{},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}", episode, step, env.simulator().time(),
-                     poses[0].x, poses[0].y, poses[0].theta, env.target().x, env.target().y,
-                     env.metrics().targets_reached);
+  csv += fmt::format("{},{},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}", episode, step,
+                     env.simulator().time(), poses[0].x, poses[0].y, poses[0].theta, env.target().x,
+                     env.target().y, env.metrics().targets_reached);
   for (double v : q) csv += fmt::format(",{:.6f}", v);
   csv += "\n";
 }

@@ -24,17 +24,19 @@ struct NavigationProblem {
   ScaleLibrary scales;
 
   std::unique_ptr<Environment> make_env() const;
-  ActionScaling action_scaling() const;        // to the joint limits
-  nlohmann::json observation_layout() const;   // deploy/bundle_manifest.h
+  ActionScaling action_scaling() const;       // to the joint limits
+  nlohmann::json observation_layout() const;  // deploy/bundle_manifest.h
 };
 
 // Reads the project (and the design file when non-empty). Throws UserError
 // naming the project file when its [task] is not point_navigation.
-NavigationProblem load_navigation_problem(const std::string& project_file, const std::string& design_file,
+NavigationProblem load_navigation_problem(const std::string& project_file,
+                                          const std::string& design_file,
                                           const ScaleLibrary& scales);
 
 // trajectory.csv of an evaluation: one row per control step (step -1: after reset)
-//   episode, step, t, head_x, head_y, head_theta, target_x, target_y, targets_reached, <joint>_rad...
+//   episode, step, t, head_x, head_y, head_theta, target_x, target_y, targets_reached,
+//   <joint>_rad...
 struct NavTrajectory {
   std::string csv;
   void record(int episode, int step, const PointNavigation& env);

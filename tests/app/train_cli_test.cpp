@@ -12,30 +12,39 @@ using squama::test::run_squama;
 namespace fs = std::filesystem;
 
 namespace {
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-std::string nav() { return q(squama::test::project_path("three_link_nav.toml")); }
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+std::string nav() {
+  return q(squama::test::project_path("three_link_nav.toml"));
+}
 }  // namespace
 
-TEST_CASE("train cli: one iteration writes policy curves eval and checkpoint and the policy deploys") {
+TEST_CASE(
+    "train cli: one iteration writes policy curves eval and checkpoint and the policy deploys") {
   fs::path out = squama::test::temp_dir("train_cli");
-  auto r = run_squama("train " + nav() + " --steps 2048 --seed 3 --eval-episodes 2 --workers 2 --out " + q(out));
+  auto r = run_squama("train " + nav() +
+                      " --steps 2048 --seed 3 --eval-episodes 2 --workers 2 --out " + q(out));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK(r.output.find("ETA") != std::string::npos);
-  for (const char* f : {"policy.json", "curves.csv", "eval.json", "checkpoint.json"}) CHECK(fs::exists(out / f));
+  for (const char* f : {"policy.json", "curves.csv", "eval.json", "checkpoint.json"})
+    CHECK(fs::exists(out / f));
   auto eval = nlohmann::json::parse(squama::read_file(out / "eval.json"));
   CHECK(eval["episodes"] == 2);
   CHECK(eval.contains("speed_m_s"));
 
-  auto e = run_squama("eval " + nav() + " --policy " + q(out / "policy.json") + " --episodes 1 --seed 4 --out " +
-                      q(out / "eval"));
+  auto e = run_squama("eval " + nav() + " --policy " + q(out / "policy.json") +
+                      " --episodes 1 --seed 4 --out " + q(out / "eval"));
   INFO(e.output);
   REQUIRE(e.exit_code == 0);
   std::string traj = squama::read_file(out / "eval" / "trajectory.csv");
   CHECK(traj.rfind("episode,step,t,head_x", 0) == 0);
-  CHECK(std::count(traj.begin(), traj.end(), '\n') == 1 + 65);  // header, reset row, 64 control steps
+  CHECK(std::count(traj.begin(), traj.end(), '\n') ==
+        1 + 65);  // header, reset row, 64 control steps
 
-  auto d = run_squama("deploy " + nav() + " --policy " + q(out / "policy.json") + " --out " + q(out / "bundle"));
+  auto d = run_squama("deploy " + nav() + " --policy " + q(out / "policy.json") + " --out " +
+                      q(out / "bundle"));
   INFO(d.output);
   CHECK(d.exit_code == 0);
   CHECK(fs::exists(out / "bundle" / "policy.json"));
@@ -43,7 +52,8 @@ TEST_CASE("train cli: one iteration writes policy curves eval and checkpoint and
 
 TEST_CASE("train cli: resuming with other options names the checkpoint field and exits 2") {
   fs::path out = squama::test::temp_dir("train_cli_resume");
-  REQUIRE(run_squama("train " + nav() + " --steps 2048 --seed 3 --eval-episodes 1 --out " + q(out)).exit_code == 0);
+  REQUIRE(run_squama("train " + nav() + " --steps 2048 --seed 3 --eval-episodes 1 --out " + q(out))
+              .exit_code == 0);
   auto r = run_squama("train " + nav() + " --steps 2048 --seed 4 --resume --out " + q(out));
   CHECK(r.exit_code == 2);
   CHECK(r.output.find("checkpoint.json: config.seed") != std::string::npos);

@@ -21,8 +21,8 @@ TEST_CASE("adam: two steps match a hand computation") {
   g2 << 1.0, 0.0;
   const double p0 = p[0];
   adam_step(s, AdamSettings{}, lr, g2, p);
-  const double m = 0.9 * 0.1 * 0.5 + 0.1 * 1.0;           // 0.145
-  const double v = 0.999 * 0.001 * 0.25 + 0.001 * 1.0;    // 0.00124975
+  const double m = 0.9 * 0.1 * 0.5 + 0.1 * 1.0;         // 0.145
+  const double v = 0.999 * 0.001 * 0.25 + 0.001 * 1.0;  // 0.00124975
   const double mhat = m / (1 - 0.81), vhat = v / (1 - 0.999 * 0.999);
   CHECK(p[0] == Approx(p0 - lr * mhat / (std::sqrt(vhat) + eps)).epsilon(1e-12));
   CHECK(s.t == 2);

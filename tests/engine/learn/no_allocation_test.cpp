@@ -22,7 +22,9 @@ extern "C" void* malloc(std::size_t size) {
 
 using namespace squama;
 
-TEST_CASE("learn hot loop: acting, mlp forward-backward and the PPO loss allocate nothing after warm-up") {
+TEST_CASE(
+    "learn hot loop: acting, mlp forward-backward and the PPO loss allocate nothing after "
+    "warm-up") {
   ActorCritic ac = make_actor_critic(12, 2, {64, 64});
   Rng rng(1);
   init_actor_critic(ac, rng);

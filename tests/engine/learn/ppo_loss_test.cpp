@@ -22,7 +22,8 @@ PpoMinibatch make_batch(const ActorCritic& ac, Rng& rng, int m) {
   std::vector<double> mean(ac.actions());
   for (int i = 0; i < m; ++i) {
     act_mean(ac, mb.obs.col(i).data(), ws, mean.data());
-    const double lp = gaussian_log_prob(mb.actions.col(i).data(), mean.data(), ac.log_std().data(), ac.actions());
+    const double lp =
+        gaussian_log_prob(mb.actions.col(i).data(), mean.data(), ac.log_std().data(), ac.actions());
     mb.old_logp[i] = lp + 0.5 * rng.normal();
     mb.advantage[i] = rng.normal();
     mb.old_value[i] = critic_value(ac, mb.obs.col(i).data(), ws) + 0.4 * rng.normal();
@@ -37,7 +38,8 @@ TEST_CASE("ppo loss: analytic gradient matches finite differences on every param
   ActorCritic ac = make_actor_critic(3, 2, {8, 8});
   Rng rng(11);
   init_actor_critic(ac, rng);
-  for (int i = 0; i < ac.params.size(); ++i) ac.params[i] += 0.3 * rng.normal();  // leave the init's near-zero output
+  for (int i = 0; i < ac.params.size(); ++i)
+    ac.params[i] += 0.3 * rng.normal();  // leave the init's near-zero output
   PpoConfig cfg;
   cfg.ent_coef = 0.01;  // exercise the entropy term as well
   PpoMinibatch mb = make_batch(ac, rng, 16);
@@ -52,7 +54,8 @@ TEST_CASE("ppo loss: analytic gradient matches finite differences on every param
     ActorCritic a = ac, b = ac;
     a.params[i] += h;
     b.params[i] -= h;
-    const double fd = (ppo_loss(a, cfg, mb, ws, unused).total - ppo_loss(b, cfg, mb, ws, unused).total) / (2 * h);
+    const double fd =
+        (ppo_loss(a, cfg, mb, ws, unused).total - ppo_loss(b, cfg, mb, ws, unused).total) / (2 * h);
     worst = std::max(worst, std::abs(fd - g[i]));
   }
   // Kinks of max/clip sit on measure-zero sets; random data misses them.

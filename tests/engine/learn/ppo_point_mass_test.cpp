@@ -7,7 +7,9 @@
 using namespace squama;
 
 namespace {
-std::unique_ptr<Environment> point_mass() { return std::make_unique<PointMassNavigation>(); }
+std::unique_ptr<Environment> point_mass() {
+  return std::make_unique<PointMassNavigation>();
+}
 }  // namespace
 
 TEST_CASE("ppo: mean return rises by at least 1 within 10 iterations on the point mass") {
@@ -35,8 +37,9 @@ TEST_CASE("ppo: solves point-mass navigation - 3+ targets per 10 s episode at 75
   Evaluation zero = evaluate(env, zero_actions(), 20, 99);
   Evaluation random = evaluate(env, random_actions(2, 1), 20, 99);
   INFO("trained " << r.eval.summary.targets_per_episode << " targets/episode, success "
-                  << r.eval.summary.success_rate << "; random " << random.summary.targets_per_episode
-                  << "; zero " << zero.summary.targets_per_episode);
+                  << r.eval.summary.success_rate << "; random "
+                  << random.summary.targets_per_episode << "; zero "
+                  << zero.summary.targets_per_episode);
   CHECK(r.eval.summary.targets_per_episode >= 3.0);
   CHECK(r.eval.summary.success_rate >= 0.75);
   CHECK(zero.summary.targets_reached == 0);

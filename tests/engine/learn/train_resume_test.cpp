@@ -10,10 +10,13 @@
 using namespace squama;
 
 namespace {
-std::unique_ptr<Environment> point_mass() { return std::make_unique<PointMassNavigation>(); }
+std::unique_ptr<Environment> point_mass() {
+  return std::make_unique<PointMassNavigation>();
+}
 }  // namespace
 
-TEST_CASE("train run: stop after 2 iterations then resume equals an uninterrupted run bit for bit") {
+TEST_CASE(
+    "train run: stop after 2 iterations then resume equals an uninterrupted run bit for bit") {
   PpoConfig cfg;
   cfg.seed = 21;
   cfg.total_steps = 4 * cfg.batch();

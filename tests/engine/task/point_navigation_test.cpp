@@ -17,7 +17,9 @@ NavigationProblem nav() {
 }
 }  // namespace
 
-TEST_CASE("point navigation: observation follows the deploy layout with the target one body length away") {
+TEST_CASE(
+    "point navigation: observation follows the deploy layout with the target one body length "
+    "away") {
   NavigationProblem p = nav();
   auto env = p.make_env();
   REQUIRE(env->observation_size() == observation_size(p.project));
@@ -51,13 +53,15 @@ TEST_CASE("point navigation: the reward sums to progress in body lengths plus ar
   CHECK(env->metrics().seconds == Approx(4.0));
 }
 
-TEST_CASE("rollout: same seed gives the same buffer bits with 1 and 2 workers on the Simbody robot") {
+TEST_CASE(
+    "rollout: same seed gives the same buffer bits with 1 and 2 workers on the Simbody robot") {
   NavigationProblem p = nav();
   PpoConfig cfg;
   cfg.envs = 4;
   auto run = [&](int workers) {
     std::vector<EnvSlot> slots = make_env_slots(cfg.envs, 5, [&] { return p.make_env(); });
-    PpoState st = make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size());
+    PpoState st =
+        make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size());
     RolloutBuffer buf;
     collect_rollout(slots, st.ac, st.obs_norm, st.rewards, {6, workers, cfg.gamma}, buf);
     return buf;
