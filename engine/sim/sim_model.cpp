@@ -123,4 +123,13 @@ SimModel::SimModel(const Project& project, const ScaleLibrary& scales)
 
 SimModel::~SimModel() = default;
 
+SimModel::Exclusive::Exclusive(const SimModel& model) : model_(model) {
+  if (model_.users_.fetch_add(1, std::memory_order_acquire) != 0) {
+    model_.users_.fetch_sub(1, std::memory_order_release);
+    throw InternalError("a SimModel was used by two threads at once; build one SimModel per thread");
+  }
+}
+
+SimModel::Exclusive::~Exclusive() { model_.users_.fetch_sub(1, std::memory_order_release); }
+
 }  // namespace squama

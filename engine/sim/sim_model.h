@@ -1,8 +1,13 @@
-// The compiled, read-only simulation model of a project: a Simbody multibody
-// system with anisotropic friction and servo force elements. One SimModel is
-// shared by any number of Simulators (one per worker), each owning its state.
+// The compiled simulation model of a project: a Simbody multibody system with
+// anisotropic friction and servo force elements. Any number of Simulators
+// (each owning its state) may use one SimModel, but only from one thread at a
+// time: Simbody 3.7's GeneralForceSubsystem keeps a single task object that
+// realize(Dynamics) fills in, so two threads realizing one System race. Parallel
+// workers therefore build a SimModel each from the shared, read-only Project;
+// Simulator::step() detects concurrent use and throws.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -47,6 +52,19 @@ class SimModel {
 
   const SimModelImpl& impl() const { return *impl_; }
 
+  // Marks the model busy for one Simbody computation; throws InternalError
+  // when another thread is already inside (see the class comment).
+  class Exclusive {
+   public:
+    explicit Exclusive(const SimModel& model);
+    ~Exclusive();
+    Exclusive(const Exclusive&) = delete;
+    Exclusive& operator=(const Exclusive&) = delete;
+
+   private:
+    const SimModel& model_;
+  };
+
  private:
   Project project_;
   Topology topology_;
@@ -56,6 +74,7 @@ class SimModel {
   FrictionLaw law_;
   int steps_per_control_ = 500;
   std::unique_ptr<SimModelImpl> impl_;
+  mutable std::atomic<int> users_{0};
 };
 
 // Contact points per link along its axis: 2-point Gauss-Legendre stations

@@ -112,6 +112,7 @@ void Simulator::set_targets(const std::vector<double>& targets) {
 }
 
 void Simulator::step() {
+  SimModel::Exclusive exclusive(*model_);
   const SimModelImpl& m = model_->impl();
   SimTK::State& st = s_->state;
   const double h = model_->project().sim.time_step;

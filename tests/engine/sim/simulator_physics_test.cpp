@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <thread>
 
 #include "engine/io/project_reader.h"
 #include "engine/model/chain_robot.h"
@@ -118,5 +119,43 @@ TEST_CASE("simulator: the planar mass matrix from link poses equals Simbody's") 
     sim.mass_matrices(simbody, planar);
     REQUIRE(simbody.rows() == 3 + 5);
     CHECK((simbody - planar).cwiseAbs().maxCoeff() < 1e-12 * simbody.cwiseAbs().maxCoeff());
+  }
+}
+
+TEST_CASE("simulator: orientations can change between runs of one simulator") {
+  Project p = test::shipped_project("three_link_square_rearward.toml");
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  RunSummary first = run_open_loop(sim, 1.0, 0.0).summary;
+  sim.set_orientations({3.14159, 3.14159, 3.14159});  // scales now point forward
+  sim.reset();
+  RunSummary flipped = run_open_loop(sim, 1.0, 0.0).summary;
+  CHECK(first.forward_distance > 0.05);
+  CHECK(flipped.forward_distance < 0.0);
+  sim.set_orientations({0.0, 0.0, 0.0});
+  sim.reset();
+  CHECK(run_open_loop(sim, 1.0, 0.0).summary.final_com.x == first.final_com.x);
+}
+
+TEST_CASE("simulator: two threads with a model each reproduce the serial run bit for bit") {
+  // Simbody 3.7 cannot realize one System from two threads at once (its force
+  // subsystem keeps one task object for realize(Dynamics)): a worker owns its
+  // SimModel; the Project and scale library are what is shared, read-only.
+  Project p = test::shipped_project("three_link_square_rearward.toml");
+  SimModel serial_model(p, test::shipped_scales());
+  Simulator serial_sim(serial_model);
+  RunSummary serial = run_open_loop(serial_sim, 1.0, 0.0).summary;
+  RunSummary results[2];
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t)
+    threads.emplace_back([&, t] {
+      SimModel model(p, test::shipped_scales());
+      Simulator sim(model);
+      results[t] = run_open_loop(sim, 1.0, 0.0).summary;
+    });
+  for (auto& th : threads) th.join();
+  for (const RunSummary& r : results) {
+    CHECK(r.final_com.x == serial.final_com.x);
+    CHECK(r.final_com.y == serial.final_com.y);
   }
 }
