@@ -10,6 +10,11 @@ function(squama_test_executable name dir)
   target_compile_definitions(${name} PRIVATE
     SQUAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SQUAMA_BINARY="$<TARGET_FILE:squama>")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(SQUAMA_SANITIZE)
+    # GCC 12 misreports std::regex internals (used by Catch2) as uninitialized
+    # under sanitizer instrumentation.
+    target_compile_options(${name} PRIVATE -Wno-maybe-uninitialized)
+  endif()
   add_dependencies(${name} squama)
   catch_discover_tests(${name})
 endfunction()
