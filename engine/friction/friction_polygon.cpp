@@ -113,7 +113,11 @@ Vec2 support_smoothed(const FrictionPolygon& polygon, Vec2 v, double temperature
   double wsum = 0.0;
   Vec2 f{0.0, 0.0};
   for (int j = 0; j < polygon.count; ++j) {
-    double w = std::exp(-(s[j] - best) * inv_t);
+    // Weights below e^-40 (4e-18, under double precision next to the best
+    // vertex's weight 1) are skipped: most vertices, and most of the exp calls.
+    double z = (s[j] - best) * inv_t;
+    if (z > 40.0) continue;
+    double w = std::exp(-z);
     wsum += w;
     f = f + w * polygon.vertex[j];
   }
