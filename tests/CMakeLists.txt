@@ -16,7 +16,13 @@ function(squama_test_executable name dir)
     target_compile_options(${name} PRIVATE -Wno-maybe-uninitialized)
   endif()
   add_dependencies(${name} squama)
-  catch_discover_tests(${name})
+  if(SQUAMA_SANITIZE)
+    # Leaks inside the system's GL stack (OSMesa/Mesa, GLFW, X11) are not ours.
+    catch_discover_tests(${name} PROPERTIES ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1")
+  else()
+    catch_discover_tests(${name})
+  endif()
 endfunction()
 
 squama_test_executable(squama_engine_tests engine squama_engine)

@@ -8,23 +8,36 @@
 
 #include "engine/learn/ppo_loss.h"
 
-extern "C" void* __libc_malloc(std::size_t size);
+// AddressSanitizer owns malloc; the count runs in the normal build only.
+#if defined(__SANITIZE_ADDRESS__)
+#define SQUAMA_COUNT_ALLOCATIONS 0
+#else
+#define SQUAMA_COUNT_ALLOCATIONS 1
+#endif
 
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
 }  // namespace
 
+#if SQUAMA_COUNT_ALLOCATIONS
+extern "C" void* __libc_malloc(std::size_t size);
+
 extern "C" void* malloc(std::size_t size) {
   if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
   return __libc_malloc(size);
 }
+#endif
 
 using namespace squama;
 
 TEST_CASE(
     "learn hot loop: acting, mlp forward-backward and the PPO loss allocate nothing after "
     "warm-up") {
+#if !SQUAMA_COUNT_ALLOCATIONS
+  WARN("allocation counting interposes malloc: skipped under AddressSanitizer");
+  return;
+#endif
   ActorCritic ac = make_actor_critic(12, 2, {64, 64});
   Rng rng(1);
   init_actor_critic(ac, rng);
