@@ -36,15 +36,6 @@ const char* objective_name(Objective o) {
   return "forward_distance";
 }
 
-const char* task_name(TaskType t) {
-  switch (t) {
-    case TaskType::none: return "none";
-    case TaskType::open_loop: return "open_loop";
-    case TaskType::point_navigation: return "point_navigation";
-  }
-  return "none";
-}
-
 void write_body_initial(Out& o, const BodyInitial& b) {
   o.kv("position", toml_vec2(b.position));
   o.kv("heading_deg", deg(b.heading));
@@ -119,7 +110,7 @@ void write_settings(Out& o, const Project& p) {
 void write_task(Out& o, const Project& p) {
   const Task& t = p.task;
   o.section("[task]");
-  o.str("type", task_name(t.type));
+  o.str("type", task_type_name(t.type));
   if (t.type == TaskType::open_loop) {
     o.str("objective", objective_name(t.objective));
     o.kv("direction_deg", deg(t.direction));

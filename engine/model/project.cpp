@@ -2,6 +2,15 @@
 
 namespace squama {
 
+const char* task_type_name(TaskType t) {
+  switch (t) {
+    case TaskType::none: return "none";
+    case TaskType::open_loop: return "open_loop";
+    case TaskType::point_navigation: return "point_navigation";
+  }
+  return "none";
+}
+
 int Project::link_index(const std::string& n) const {
   for (size_t i = 0; i < links.size(); ++i)
     if (links[i].name == n) return static_cast<int>(i);

@@ -152,6 +152,9 @@ struct OptimizerSettings {
   SQUAMA_DEFAULT_EQUALITY(OptimizerSettings);
 };
 
+// The file name of a task type ("none", "open_loop", "point_navigation").
+const char* task_type_name(TaskType type);
+
 struct Project {
   std::string name;
   std::string description;

@@ -9,15 +9,6 @@ namespace squama {
 
 namespace {
 
-const char* task_name(TaskType t) {
-  switch (t) {
-    case TaskType::none: return "none";
-    case TaskType::open_loop: return "open_loop";
-    case TaskType::point_navigation: return "point_navigation";
-  }
-  return "?";
-}
-
 std::string profile_row(const FrictionProfile& p) {
   std::string s;
   for (double m : p) s += fmt::format(" {:5.3f}", m);
@@ -63,7 +54,7 @@ std::string project_summary(const Project& p, const ScaleLibrary& scales) {
                          jt.servo_id, jt.kp, jt.kd, jt.torque_limit);
     }
   }
-  out += fmt::format("\ntask     {}", task_name(p.task.type));
+  out += fmt::format("\ntask     {}", task_type_name(p.task.type));
   if (p.task.type == TaskType::open_loop) out += fmt::format(" ({} gait waves)", p.task.gait.size());
   out += fmt::format("\noptimizer {} (seed {}, budget {} control steps)\n", p.optimizer.method,
                      p.optimizer.seed, p.optimizer.budget_control_steps);
