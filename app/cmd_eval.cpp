@@ -40,15 +40,7 @@ void add_eval_command(CLI::App& app) {
     std::unique_ptr<Environment> env = p.make_env();
     ActionRule rule;
     if (!opt->policy.empty()) {
-      Policy policy = load_policy(opt->policy);
-      if (policy.ac.observations() != env->observation_size() ||
-          policy.ac.actions() != env->action_size())
-        throw UserError(opt->policy + ": the policy has " +
-                        std::to_string(policy.ac.observations()) + " observations and " +
-                        std::to_string(policy.ac.actions()) + " actions; the project needs " +
-                        std::to_string(env->observation_size()) + " and " +
-                        std::to_string(env->action_size()));
-      rule = deterministic_policy(policy);
+      rule = navigation_policy_rule(load_policy(opt->policy), p.project, opt->policy);
     } else {
       rule =
           opt->baseline == "zero" ? zero_actions() : random_actions(env->action_size(), opt->seed);

@@ -33,7 +33,7 @@ bool ends_with(const std::string& s, const std::string& tail) {
 }
 
 void render_sequence(const Options& o, const gui::ViewInputs& in, gui::OffscreenRenderer& r) {
-  if (o.request.view != "simulation") throw UserError("--frames needs --view simulation");
+  if (!gui::is_simulation_view(o.request.view)) throw UserError("--frames needs --view simulation or simulation3d");
   gui::SimulationFrames frames(in);
   std::vector<gui::Image> images;
   const int n = o.frames;
@@ -63,7 +63,7 @@ void add_render_command(CLI::App& app) {
       ->required();
   cmd->add_option("--view", q.view, gui::kViewNames)
       ->required()
-      ->check(CLI::IsMember({"friction", "topology", "simulation", "curves", "history", "fabrication"}));
+      ->check(CLI::IsMember({"friction", "topology", "simulation", "simulation3d", "curves", "history", "fabrication"}));
   cmd->add_option("--out", o->out, "Output PNG file; with --frames: a directory or a .gif file")
       ->required();
   cmd->add_option("--design", q.design_file, "Design file (orientation_deg = [...], TOML or JSON)");
@@ -75,6 +75,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--csv", q.csv_file, "CSV for the curves / history views (header row; first column = x); "
                   "default RUN/curves.csv, RUN/design_history.csv");
   cmd->add_option("--link", q.link, "Friction view: only this link");
+  cmd->add_option("--policy", q.policy_file,
+                  "Simulation views of a point-navigation project: the policy that drives it (default: "
+                  "RUN/policy.json; without one, zero actions)");
   cmd->add_option("--scales", q.scales_dir, "Scale library directory (default: shipped scales/)");
   cmd->add_option("--width", o->width, "Image width, pixels")->check(CLI::Range(16, 8192));
   cmd->add_option("--height", o->height, "Image height, pixels")->check(CLI::Range(16, 8192));

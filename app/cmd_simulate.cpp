@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/commands.h"
+#include "engine/io/project_writer.h"
 #include "engine/io/data_dir.h"
 #include "engine/io/design_file.h"
 #include "engine/io/project_reader.h"
@@ -44,12 +45,13 @@ void add_simulate_command(CLI::App& app) {
     summary["project"] = opt->project;
     summary["orientation_deg"] = nlohmann::json::parse(design_file_json(p, p.design.orientation))["orientation_deg"];
     write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+    write_project(p, dir + "/project.toml");  // the project as run (design applied): `squama render DIR`
     const RunSummary& r = run.summary;
     std::printf("com displacement %.4f m, forward %.4f m, path %.4f m, heading change %.1f deg, "
                 "%ld steps in %.2f s wall (%.1f us/step)\n",
                 r.com_displacement, r.forward_distance, r.com_path_length, r.heading_change * 57.29577951308232,
                 r.sim_steps, r.wall_seconds, 1e6 * r.wall_seconds / std::max(1L, r.sim_steps));
-    std::printf("wrote %s/trajectory.csv and %s/summary.json\n", dir.c_str(), dir.c_str());
+    std::printf("wrote %s/trajectory.csv, summary.json and project.toml\n", dir.c_str());
   });
 }
 

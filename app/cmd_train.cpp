@@ -3,6 +3,7 @@
 
 #include "app/commands.h"
 #include "engine/io/data_dir.h"
+#include "engine/io/project_writer.h"
 #include "engine/learn/train_run.h"
 #include "engine/rollout/rollout.h"
 #include "engine/task/navigation_problem.h"
@@ -55,6 +56,8 @@ void add_train_command(CLI::App& app) {
     o.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
     std::fprintf(stderr, "training %s: %d iterations of %d control steps on %d workers\n",
                  opt->project.c_str(), cfg.iterations(), cfg.batch(), o.workers);
+    // The project as trained (design applied): `squama render DIR`, `squama gui DIR`.
+    write_project(p.project, opt->out + "/project.toml");
     TrainRunResult r = train_run(
         cfg, [&p] { return p.make_env(); }, o);
     const NavSummary& s = r.eval.summary;
@@ -62,7 +65,7 @@ void add_train_command(CLI::App& app) {
         "eval: success rate %.3f, %d targets in %d episodes, speed %.4f m/s (%.4f body lengths/s), "
         "net speed %.4f m/s\n",
         s.success_rate, s.targets_reached, s.episodes, s.speed, s.speed_body_lengths, s.net_speed);
-    std::printf("wrote %s/policy.json, curves.csv, eval.json, checkpoint.json\n", opt->out.c_str());
+    std::printf("wrote %s/policy.json, curves.csv, eval.json, checkpoint.json, project.toml\n", opt->out.c_str());
   });
 }
 

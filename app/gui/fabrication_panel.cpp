@@ -3,14 +3,10 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include <algorithm>
-#include <cmath>
 #include <chrono>
 
 #include <fmt/format.h>
 
-#include "app/gui/scene_draw.h"
-#include "engine/scene/view.h"
 #include "engine/util/user_error.h"
 #include "fabrication/fabrication_preview.h"
 
@@ -38,28 +34,6 @@ void preview_directory(FabricationPreview& f, const std::string& dir) {
   }
 }
 
-namespace {
-
-void orbit_canvas(FabricationPreview& f) {
-  ImVec2 size = ImGui::GetContentRegionAvail();
-  size = {std::max(size.x, 50.0f), std::max(size.y, 50.0f)};
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
-  ImGui::InvisibleButton("##orbit", size);
-  const ImGuiIO& io = ImGui::GetIO();
-  scene::OrbitCamera& cam = f.camera;
-  if (ImGui::IsItemActive()) {
-    cam.yaw -= 0.01 * io.MouseDelta.x;
-    cam.pitch = std::clamp(cam.pitch + 0.01 * io.MouseDelta.y, -1.5, 1.5);
-  }
-  if (ImGui::IsItemHovered() && io.MouseWheel != 0)
-    f.zoom = std::clamp(f.zoom * std::pow(1.15, io.MouseWheel), 0.2, 20.0);
-  const scene::Scene s = scene::orbit_scene(f.parts, cam, f.source);
-  scene::View view = scene::fit_view(s, size.x, size.y);
-  view.zoom_at({0.5 * size.x, 0.5 * size.y}, f.zoom);
-  draw_scene(*ImGui::GetWindowDrawList(), s, view, origin);
-}
-
-}  // namespace
 
 void fabrication_panel(FabricationPreview& f, const Project& project, const ScaleLibrary& scales, bool valid) {
   ImGui::BeginDisabled(!valid);
@@ -76,7 +50,7 @@ void fabrication_panel(FabricationPreview& f, const Project& project, const Scal
     return;
   }
   ImGui::TextDisabled("drag: orbit, wheel: zoom");
-  orbit_canvas(f);
+  orbit_canvas("##orbit", f.orbit, [&](const scene::OrbitCamera& cam) { return scene::orbit_scene(f.parts, cam, f.source); });
 }
 
 }  // namespace squama::gui

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/gui/orbit_canvas.h"
 #include "engine/model/project.h"
 #include "engine/scale/scale_library.h"
 #include "engine/scene/orbit_scene.h"
@@ -17,8 +18,7 @@ struct FabricationPreview {
   std::vector<scene::MeshPart> parts;
   std::string source;  // what `parts` came from
   std::string status;  // last error or timing
-  scene::OrbitCamera camera;
-  double zoom = 1.0;  // on top of fitting the parts to the canvas
+  OrbitState orbit;
 };
 
 // Generates the assembly of `project` (squama_fabrication); errors go to status.

@@ -1,31 +1,47 @@
 #include "app/gui/simulation_panel.h"
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <cstdio>
 
 #include "app/gui/view_panel.h"
 #include "engine/model/rest_pose.h"
 #include "engine/scene/live_scene.h"
+#include "engine/scene/robot3d_scene.h"
 #include "engine/scene/robot_scene.h"
+#include "engine/task/navigation_problem.h"
 
 namespace squama::gui {
 
 void sync_live_simulation(LiveSimulation& sim, const Project& project, const ScaleLibrary& scales) {
-  if (sim.model && sim.built_from == project) return;
+  if (sim.built_from == project && sim.built_policy == sim.policy_file && (sim.run || !sim.build_error.empty()))
+    return;
   const bool was_playing = sim.run && sim.run->playing();
   sim.run.reset();
   sim.model.reset();
   sim.built_from = project;
+  sim.built_policy = sim.policy_file;
   sim.build_error.clear();
   try {
+    ActionRule policy;
+    if (!sim.policy_file.empty() && project.task.type == TaskType::point_navigation)
+      policy = navigation_policy_rule(load_policy(sim.policy_file), project, sim.policy_file);
     sim.model = std::make_unique<SimModel>(project, scales);
-    sim.run = std::make_unique<LiveRun>(*sim.model, LiveRunOptions{1.0 / 60.0, sim.speed, 4000});
+    LiveRunOptions options;
+    options.frame_dt = 1.0 / 60.0;
+    options.speed = sim.speed;
+    sim.run = std::make_unique<LiveRun>(*sim.model, options, policy);
     sim.run->set_playing(was_playing);
   } catch (const UserError& e) {
     sim.build_error = e.what();
+    sim.run.reset();
     sim.model.reset();
   }
+}
+
+bool shows_3d(const LiveSimulation& sim, const Project& project) {
+  return sim.view == 0 ? project.sim.mode == SimMode::contact : sim.view == 2;
 }
 
 namespace {
@@ -60,28 +76,58 @@ void transport_controls(LiveSimulation& sim) {
   }
 }
 
+void view_and_policy_controls(LiveSimulation& sim, const Project& project) {
+  ImGui::TextUnformatted("view:");
+  ImGui::SameLine();
+  ImGui::RadioButton(project.sim.mode == SimMode::contact ? "auto (3D)" : "auto (top)", &sim.view, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("top", &sim.view, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("3D", &sim.view, 2);
+  if (project.task.type != TaskType::point_navigation) return;
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-160);
+  ImGui::InputTextWithHint("##policy", "policy.json (squama train --out DIR)", &sim.policy_input);
+  ImGui::SameLine();
+  if (ImGui::Button("Load policy")) sim.policy_file = sim.policy_input;
+  ImGui::SameLine();
+  if (ImGui::Button("None")) sim.policy_file.clear(), sim.policy_input.clear();
+}
+
 }  // namespace
 
 void simulation_panel(LiveSimulation& sim, const Project& project, const ScaleLibrary& scales, bool valid) {
+  view_and_policy_controls(sim, project);
   if (valid) sync_live_simulation(sim, project, scales);
+  const bool in_3d = shows_3d(sim, project);
   if (!valid || !sim.run) {
     if (valid)
       ImGui::TextWrapped("cannot simulate: %s", sim.build_error.c_str());
     else
       ImGui::TextDisabled("rest pose (fix the project to simulate it)");
-    view_panel("##simulation", sim.canvas, [&] {
-      scene::RobotOverlay overlay;
-      overlay.title = project.name + " at rest";
-      return scene::scene_from_poses(project, rest_poses(project), overlay);
-    });
+    scene::RobotOverlay overlay;
+    overlay.title = project.name + " at rest";
+    if (in_3d) {
+      orbit_canvas("##simulation3d", sim.orbit, [&](const scene::OrbitCamera& cam) {
+        return scene::robot3d_scene(project, scene::upright_bodies(project, rest_poses(project)), overlay, cam);
+      });
+    } else {
+      view_panel("##simulation", sim.canvas,
+                 [&] { return scene::scene_from_poses(project, rest_poses(project), overlay); });
+    }
     return;
   }
   sim.run->set_frame_dt(ImGui::GetIO().DeltaTime);
   sim.run->tick();
   transport_controls(sim);
-  ImGui::TextDisabled("grey: COM path, red: friction per contact point (%s)",
-                      project.task.type == TaskType::open_loop ? "open-loop gait" : "no gait: rest angles held");
-  view_panel("##simulation", sim.canvas, [&] { return scene::live_run_scene(*sim.run); });
+  ImGui::TextDisabled("grey: COM path, red: friction per contact point, green: target (%s)", sim.run->controller());
+  if (in_3d) {
+    ImGui::TextDisabled("drag: orbit, wheel: zoom");
+    orbit_canvas("##simulation3d", sim.orbit,
+                 [&](const scene::OrbitCamera& cam) { return scene::live_run_scene3d(*sim.run, cam); });
+  } else {
+    view_panel("##simulation", sim.canvas, [&] { return scene::live_run_scene(*sim.run); });
+  }
 }
 
 }  // namespace squama::gui

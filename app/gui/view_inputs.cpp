@@ -13,7 +13,9 @@
 #include "engine/scene/run_scenes.h"
 #include "engine/scene/friction_chart.h"
 #include "engine/scene/live_scene.h"
+#include "engine/scene/robot3d_scene.h"
 #include "engine/scene/robot_scene.h"
+#include "engine/task/navigation_problem.h"
 #include "engine/scene/topology_scene.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
@@ -47,7 +49,7 @@ bool is_fabrication_dir(const fs::path& dir) {
 }  // namespace
 
 ViewInputs load_view_inputs(const ViewRequest& q) {
-  ViewInputs in{q, ScaleLibrary::load(scales_dir_or_default(q.scales_dir)), {}, {}, {}, {}};
+  ViewInputs in{q, ScaleLibrary::load(scales_dir_or_default(q.scales_dir)), {}, {}, {}, {}, {}, {}};
   if (!needs_project(q.view)) {
     in.csv = chart_csv(q);
     return in;
@@ -63,13 +65,21 @@ ViewInputs load_view_inputs(const ViewRequest& q) {
     project_file = dir / "project.toml";
     if (!fs::exists(project_file))
       throw UserError(q.source + ": a run directory must hold project.toml (the project as run)");
-    if (trajectory.empty() && fs::exists(dir / "trajectory.csv") && q.view == "simulation")
+    if (trajectory.empty() && fs::exists(dir / "trajectory.csv") && is_simulation_view(q.view))
       trajectory = (dir / "trajectory.csv").string();
+    if (q.policy_file.empty() && fs::exists(dir / "policy.json")) in.policy_file = (dir / "policy.json").string();
   }
+  if (!q.policy_file.empty()) in.policy_file = q.policy_file;
   in.project = read_project(project_file.string(), in.scales);
   if (!q.design_file.empty())
     in.project.design.orientation = read_design_file(q.design_file, in.project);
   if (!trajectory.empty()) in.trajectory = trajectory_from_csv(read_csv(trajectory), in.project);
+  if (!in.policy_file.empty()) {
+    if (in.project.task.type != TaskType::point_navigation)
+      throw UserError(fmt::format("--policy: {} has no point_navigation task to run a policy on",
+                                  in.project.source_file));
+    in.policy = navigation_policy_rule(load_policy(in.policy_file), in.project, in.policy_file);
+  }
   if (q.view == "fabrication") in.meshes = fab::generate_assembly(in.project, in.scales);
   if (!q.link.empty() && in.project.link_index(q.link) < 0) {
     std::vector<std::string> names;
@@ -83,7 +93,7 @@ ViewInputs load_view_inputs(const ViewRequest& q) {
 SimulationFrames::SimulationFrames(const ViewInputs& in) : in_(in) {
   if (in.trajectory) return;
   model_ = std::make_unique<SimModel>(in.project, in.scales);
-  run_ = std::make_unique<LiveRun>(*model_);
+  run_ = std::make_unique<LiveRun>(*model_, LiveRunOptions{}, in.policy);
 }
 
 SimulationFrames::~SimulationFrames() = default;
@@ -101,9 +111,12 @@ scene::Scene SimulationFrames::at(double t) {
   if (in_.trajectory) {
     overlay.title = fmt::format("{}  t = {:.2f} s", p.name, t);
     overlay.traces.push_back(in_.trajectory->path(0));
-    return scene::scene_from_poses(p, in_.trajectory->at(t), overlay);
+    const std::vector<LinkPose> poses = in_.trajectory->at(t);
+    if (in_.request.view == "simulation3d") return scene::robot3d_scene(p, scene::upright_bodies(p, poses), overlay);
+    return scene::scene_from_poses(p, poses, overlay);
   }
-  scene::Scene s = scene::live_scene_at(*run_, t);
+  scene::Scene s = in_.request.view == "simulation3d" ? scene::live_scene3d_at(*run_, t, {})
+                                                      : scene::live_scene_at(*run_, t);
   if (!run_->error().empty()) throw UserError(fmt::format("{}: simulating to t = {} s: {}", p.source_file, t, run_->error()));
   return s;
 }
@@ -112,6 +125,8 @@ scene::Scene simulation_scene(const ViewInputs& in, double t) {
   if (!in.trajectory && t <= 0) {
     scene::RobotOverlay overlay;
     overlay.title = in.project.name + " at rest";
+    if (in.request.view == "simulation3d")
+      return scene::robot3d_scene(in.project, scene::upright_bodies(in.project, rest_poses(in.project)), overlay);
     return scene::scene_from_poses(in.project, rest_poses(in.project), overlay);
   }
   return SimulationFrames(in).at(t);
@@ -122,7 +137,7 @@ scene::Scene view_scene(const ViewInputs& in) {
   if (view == "friction")
     return scene::friction_charts_scene(in.project, in.scales, in.project.link_index(in.request.link));
   if (view == "topology") return scene::topology_scene(in.project);
-  if (view == "simulation")
+  if (is_simulation_view(view))
     return simulation_scene(in, in.request.time.value_or(in.trajectory ? in.trajectory->start() : 0.0));
   if (view == "curves") return scene::run_curves_scene(*in.csv);
   if (view == "history") return scene::design_history_scene(*in.csv);

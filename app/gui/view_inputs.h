@@ -12,13 +12,15 @@
 #include "engine/model/project.h"
 #include "engine/scale/scale_library.h"
 #include "engine/scene/scene.h"
+#include "engine/learn/evaluate.h"
 #include "engine/sim/sim_model.h"
 #include "engine/task/live_run.h"
 #include "fabrication/mesh_io.h"
 
 namespace squama::gui {
 
-inline constexpr const char* kViewNames = "friction, topology, simulation, curves, history, fabrication";
+inline constexpr const char* kViewNames =
+    "friction, topology, simulation, simulation3d, curves, history, fabrication";
 
 struct ViewRequest {
   std::string source;  // project file or run directory
@@ -28,6 +30,7 @@ struct ViewRequest {
   std::string csv_file;
   std::string link;
   std::string scales_dir;
+  std::string policy_file;  // point navigation: default RUN/policy.json when present
   std::optional<double> time;
 };
 
@@ -37,15 +40,21 @@ struct ViewInputs {
   Project project;
   std::optional<Trajectory> trajectory;
   std::optional<CsvTable> csv;
+  std::string policy_file;  // the policy in use (empty: none)
+  ActionRule policy;        // point navigation's action rule (null: zero actions)
   std::vector<fab::NamedMesh> meshes;  // fabrication view, mm
 };
+
+inline bool is_simulation_view(const std::string& view) { return view == "simulation" || view == "simulation3d"; }
 
 // Reads and validates everything the view needs; UserError (file:line) otherwise.
 ViewInputs load_view_inputs(const ViewRequest& request);
 
 // The robot at time t of the trajectory (its first link's path drawn).
-// Without a trajectory the project's gait is simulated up to t (COM path and
-// friction arrows drawn); t <= 0 shows the rest pose.
+// Without a trajectory the project is simulated live up to t (its gait, or
+// point navigation with the policy; COM path, friction arrows and targets
+// drawn); t <= 0 shows the rest pose. `in.request.view` == "simulation3d"
+// draws it in 3D.
 scene::Scene simulation_scene(const ViewInputs& in, double t);
 
 // Frames at increasing times: from the trajectory, or from one live

@@ -67,7 +67,8 @@ void editor_pane(Workbench& wb) {
 
 }  // namespace
 
-Workbench open_workbench(const std::string& project_file, const std::string& scales_dir) {
+Workbench open_workbench(const std::string& project_file, const std::string& scales_dir,
+                         const std::string& policy_file) {
   Workbench wb;
   wb.scales = ScaleLibrary::load(scales_dir_or_default(scales_dir));
   if (wb.scales.ids().empty()) throw UserError(wb.scales.dir().string() + ": the scale library is empty");
@@ -86,10 +87,17 @@ Workbench open_workbench(const std::string& project_file, const std::string& sca
       edit::add_link(wb.project, wb.scales.ids().front());
     }
     wb.save_path = inner.string();
+    const std::filesystem::path policy = std::filesystem::path(project_file) / "policy.json";
+    if (std::filesystem::exists(policy)) wb.simulation.policy_file = policy.string();
   } else {
     wb.project = read_project(project_file, wb.scales);
     wb.save_path = project_file;
   }
+  if (!policy_file.empty()) {
+    if (!std::filesystem::exists(policy_file)) throw UserError(policy_file + ": no such policy file");
+    wb.simulation.policy_file = policy_file;
+  }
+  wb.simulation.policy_input = wb.simulation.policy_file;
   wb.saved = wb.project;
   revalidate(wb);
   return wb;

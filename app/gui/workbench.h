@@ -32,9 +32,12 @@ struct Workbench {
 };
 
 // Loads `project_file` (a new one-link project when empty). A directory is a
-// run folder: the run monitor watches it and its project.toml, if any, is
-// loaded. UserError for a bad file, as `squama check` reports it.
-Workbench open_workbench(const std::string& project_file, const std::string& scales_dir);
+// run folder: the run monitor watches it, its project.toml, if any, is
+// loaded and its policy.json drives the live simulation. `policy_file`
+// (optional) names the policy instead. UserError for a bad file, as `squama
+// check` reports it.
+Workbench open_workbench(const std::string& project_file, const std::string& scales_dir,
+                         const std::string& policy_file = "");
 
 // Re-runs validation when the project changed since the last run.
 void revalidate(Workbench& wb);

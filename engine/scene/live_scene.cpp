@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "engine/scene/robot3d_scene.h"
 #include "engine/scene/robot_scene.h"
 
 namespace squama::scene {
@@ -25,25 +26,57 @@ double force_arrow_scale(const Project& p) {
   return weight_per_contact > 0 ? 0.4 * (length / n) / weight_per_contact : 0.05;
 }
 
-Scene live_frame_scene(const Project& p, const LiveFrame& f, const std::vector<Vec2>& com_trace) {
+namespace {
+
+RobotOverlay live_overlay(const Project& p, const LiveFrame& f, const std::vector<Vec2>& com_trace) {
   RobotOverlay overlay;
   overlay.title = fmt::format("{}  t = {:.2f} s", p.name, f.t);
+  if (!f.targets.empty()) overlay.title += fmt::format("  targets reached: {}", f.targets_reached);
   overlay.traces.push_back(com_trace);
   overlay.metres_per_newton = force_arrow_scale(p);
   for (const ContactForce& c : f.forces) overlay.forces.push_back({c.at, c.force});
   overlay.targets = f.targets;
-  return scene_from_poses(p, f.links, overlay);
+  if (p.task.type == TaskType::point_navigation) overlay.target_radius = p.task.arrival_radius;
+  return overlay;
+}
+
+}  // namespace
+
+Scene live_frame_scene(const Project& p, const LiveFrame& f, const std::vector<Vec2>& com_trace) {
+  return scene_from_poses(p, f.links, live_overlay(p, f, com_trace));
+}
+
+Scene live_frame_scene3d(const Project& p, const LiveFrame& f, const std::vector<Vec2>& com_trace,
+                         const OrbitCamera& camera) {
+  return robot3d_scene(p, f.bodies, live_overlay(p, f, com_trace), camera);
 }
 
 Scene live_run_scene(const LiveRun& run) {
   return live_frame_scene(run.model().project(), run.current(), run.com_trace());
 }
 
-Scene live_scene_at(LiveRun& run, double t, double min_period) {
+Scene live_run_scene3d(const LiveRun& run, const OrbitCamera& camera) {
+  return live_frame_scene3d(run.model().project(), run.current(), run.com_trace(), camera);
+}
+
+namespace {
+
+void simulate_with_trace(LiveRun& run, double t, double min_period) {
   const double period = std::max(min_period, t / 2000.0);
   for (double next = run.sim_time() + period; next < t; next += period) run.simulate_to(next);
   run.simulate_to(t);
+}
+
+}  // namespace
+
+Scene live_scene_at(LiveRun& run, double t, double min_period) {
+  simulate_with_trace(run, t, min_period);
   return live_run_scene(run);
+}
+
+Scene live_scene3d_at(LiveRun& run, double t, const OrbitCamera& camera, double min_period) {
+  simulate_with_trace(run, t, min_period);
+  return live_run_scene3d(run, camera);
 }
 
 }  // namespace squama::scene

@@ -36,6 +36,68 @@ Color shaded(Color base, double lambert) {
   return {ch(base.r), ch(base.g), ch(base.b), base.a};
 }
 
+OrbitProjection::OrbitProjection(const P3& centre, double radius, const OrbitCamera& cam) {
+  radius = std::max(radius, 1e-9);
+  const double d = std::max(cam.distance, 1.01) * radius;
+  eye = {centre[0] + d * std::cos(cam.pitch) * std::cos(cam.yaw),
+         centre[1] + d * std::cos(cam.pitch) * std::sin(cam.yaw), centre[2] + d * std::sin(cam.pitch)};
+  fwd = unit(sub(centre, eye));
+  right = unit(cross(fwd, {0, 0, 1}));
+  if (dot3(right, right) < 0.5) right = {-std::sin(cam.yaw), std::cos(cam.yaw), 0.0};  // straight down
+  up = cross(right, fwd);
+  light = unit({-0.4 * right[0] + 0.6 * up[0] - fwd[0], -0.4 * right[1] + 0.6 * up[1] - fwd[1],
+                -0.4 * right[2] + 0.6 * up[2] - fwd[2]});
+  focal = 1.0 / std::tan(0.5 * cam.fov_deg * kPi / 180.0);
+  near = 1e-3 * radius;
+  half_size_ = focal * radius / std::sqrt(d * d - radius * radius);
+}
+
+bool OrbitProjection::project(const P3& world, Vec2& q) const {
+  const P3 rel = sub(world, eye);
+  const double z = dot3(rel, fwd);
+  if (z < near) return false;
+  q = {focal * dot3(rel, right) / z, focal * dot3(rel, up) / z};
+  return true;
+}
+
+bool OrbitProjection::project_segment(const P3& a, const P3& b, Vec2& qa, Vec2& qb) const {
+  const double za = dot3(sub(a, eye), fwd), zb = dot3(sub(b, eye), fwd);
+  if (za < near && zb < near) return false;
+  auto lerp = [](const P3& x, const P3& y, double t) {
+    return P3{x[0] + t * (y[0] - x[0]), x[1] + t * (y[1] - x[1]), x[2] + t * (y[2] - x[2])};
+  };
+  const P3 ca = za < near ? lerp(a, b, (near - za) / (zb - za)) : a;
+  const P3 cb = zb < near ? lerp(b, a, (near - zb) / (za - zb)) : b;
+  return project(ca, qa) && project(cb, qb);
+}
+
+void add_mesh_facets(Scene& s, const std::vector<MeshPart>& parts, const OrbitProjection& cam,
+                     const OrbitLimits& limits) {
+  std::vector<Facet> facets;
+  for (const MeshPart& m : parts) {
+    for (const auto& t : m.triangles) {
+      const P3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+      const P3 n = cross(sub(b, a), sub(c, a));
+      if (dot3(n, sub(cam.eye, a)) <= 0) continue;  // back face
+      Vec2 q[3];
+      if (!cam.project(a, q[0]) || !cam.project(b, q[1]) || !cam.project(c, q[2])) continue;
+      const double area = 0.5 * std::abs(cross(q[1] - q[0], q[2] - q[0]));
+      if (area < limits.min_area) continue;
+      const double depth = dot3(sub(a, cam.eye), cam.fwd) + dot3(sub(b, cam.eye), cam.fwd) +
+                           dot3(sub(c, cam.eye), cam.fwd);
+      facets.push_back({depth, {q[0], q[1], q[2], shaded(m.color, dot3(unit(n), cam.light))}});
+    }
+  }
+  if (facets.size() > limits.max_facets) {
+    std::nth_element(facets.begin(), facets.begin() + static_cast<long>(limits.max_facets), facets.end(),
+                     [](const Facet& x, const Facet& y) { return x.depth < y.depth; });
+    facets.resize(limits.max_facets);
+  }
+  std::sort(facets.begin(), facets.end(), [](const Facet& x, const Facet& y) { return x.depth > y.depth; });
+  s.triangles.reserve(s.triangles.size() + facets.size());
+  for (const Facet& f : facets) s.triangles.push_back(f.tri);
+}
+
 Scene orbit_scene(const std::vector<MeshPart>& parts, const OrbitCamera& cam, const std::string& title,
                   const OrbitLimits& limits) {
   const double inf = std::numeric_limits<double>::infinity();
@@ -47,48 +109,8 @@ Scene orbit_scene(const std::vector<MeshPart>& parts, const OrbitCamera& cam, co
   s.title = title;
   if (!(hi[0] >= lo[0])) return s;
   const P3 centre{0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
-  const double radius = std::max(0.5 * std::sqrt(dot3(sub(hi, lo), sub(hi, lo))), 1e-9);
-  const double d = cam.distance * radius;
-  const P3 eye{centre[0] + d * std::cos(cam.pitch) * std::cos(cam.yaw),
-               centre[1] + d * std::cos(cam.pitch) * std::sin(cam.yaw), centre[2] + d * std::sin(cam.pitch)};
-  const P3 fwd = unit(sub(centre, eye));
-  const P3 right = unit(cross(fwd, {0, 0, 1}));
-  const P3 up = cross(right, fwd);
-  const P3 light = unit({-0.4 * right[0] + 0.6 * up[0] - fwd[0], -0.4 * right[1] + 0.6 * up[1] - fwd[1],
-                         -0.4 * right[2] + 0.6 * up[2] - fwd[2]});
-  const double focal = 1.0 / std::tan(0.5 * cam.fov_deg * kPi / 180.0);
-  const double near = 1e-3 * radius;
-  std::vector<Facet> facets;
-  for (const MeshPart& m : parts) {
-    for (const auto& t : m.triangles) {
-      const P3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
-      const P3 n = cross(sub(b, a), sub(c, a));
-      if (dot3(n, sub(eye, a)) <= 0) continue;  // back face
-      Vec2 q[3];
-      double depth = 0.0;
-      bool behind = false;
-      const P3* corners[3] = {&a, &b, &c};
-      for (int k = 0; k < 3; ++k) {
-        const P3 rel = sub(*corners[k], eye);
-        const double z = dot3(rel, fwd);
-        behind = behind || z < near;
-        q[k] = {focal * dot3(rel, right) / z, focal * dot3(rel, up) / z};
-        depth += z;
-      }
-      if (behind) continue;
-      const double area = 0.5 * std::abs(cross(q[1] - q[0], q[2] - q[0]));
-      if (area < limits.min_area) continue;
-      facets.push_back({depth, {q[0], q[1], q[2], shaded(m.color, dot3(unit(n), light))}});
-    }
-  }
-  if (facets.size() > limits.max_facets) {
-    std::nth_element(facets.begin(), facets.begin() + static_cast<long>(limits.max_facets), facets.end(),
-                     [](const Facet& x, const Facet& y) { return x.depth < y.depth; });
-    facets.resize(limits.max_facets);
-  }
-  std::sort(facets.begin(), facets.end(), [](const Facet& x, const Facet& y) { return x.depth > y.depth; });
-  s.triangles.reserve(facets.size());
-  for (const Facet& f : facets) s.triangles.push_back(f.tri);
+  const double radius = 0.5 * std::sqrt(dot3(sub(hi, lo), sub(hi, lo)));
+  add_mesh_facets(s, parts, OrbitProjection(centre, radius, cam), limits);
   s.extent = padded(bounds_of(s), 0.06);
   if (s.extent.empty()) s.extent = {{-1, -1}, {1, 1}};
   if (!title.empty())

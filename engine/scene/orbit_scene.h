@@ -34,6 +34,31 @@ struct OrbitLimits {
   size_t max_facets = 20000;
 };
 
+using Point3 = std::array<double, 3>;
+
+// The camera of an orbit view framing a sphere (centre, radius): world points
+// to picture-plane coordinates (about [-1, 1] vertically for the sphere).
+struct OrbitProjection {
+  Point3 eye, fwd, right, up, light;
+  double focal = 1.0;
+  double near = 1e-3;
+
+  OrbitProjection(const Point3& centre, double radius, const OrbitCamera& camera);
+  // False when the point is behind the near plane.
+  bool project(const Point3& world, Vec2& picture) const;
+  // A segment clipped to the near plane; false when it lies wholly behind.
+  bool project_segment(const Point3& a, const Point3& b, Vec2& qa, Vec2& qb) const;
+  // The picture-plane half size that shows the framed sphere whole.
+  double framing_half_size() const { return half_size_; }
+
+ private:
+  double half_size_ = 1.0;
+};
+
+// Appends the meshes' visible facets, farthest first, to s.triangles.
+void add_mesh_facets(Scene& s, const std::vector<MeshPart>& parts, const OrbitProjection& camera,
+                     const OrbitLimits& limits = {});
+
 // The picture plane spans about [-1, 1] vertically; the scene's extent fits
 // the drawn facets. A title label is added when `title` is non-empty.
 Scene orbit_scene(const std::vector<MeshPart>& parts, const OrbitCamera& camera,

@@ -319,6 +319,19 @@ void Simulator::link_heights(std::vector<double>& out) const {
     out[i] = m.matter.getMobilizedBody(m.link_body[i]).getBodyTransform(s_->state).p()[2];
 }
 
+void Simulator::link_transforms(std::vector<LinkPose3>& out) const {
+  const SimModelImpl& m = model_->impl();
+  m.system.realize(s_->state, Stage::Position);
+  out.resize(model_->link_count());
+  for (int i = 0; i < model_->link_count(); ++i) {
+    const SimTK::Transform& X = m.matter.getMobilizedBody(m.link_body[i]).getBodyTransform(s_->state);
+    for (int r = 0; r < 3; ++r) {
+      out[i].p[r] = X.p()[r];
+      for (int c = 0; c < 3; ++c) out[i].R[3 * r + c] = X.R()[r][c];
+    }
+  }
+}
+
 void Simulator::link_velocities(std::vector<Vec2>& linear, std::vector<double>& angular) const {
   const SimModelImpl& m = model_->impl();
   m.system.realize(s_->state, Stage::Velocity);

@@ -52,6 +52,7 @@ class Simulator {
   void link_poses(std::vector<LinkPose>& out) const;
   // Height [m] of each link's origin above the ground (0 in planar mode).
   void link_heights(std::vector<double>& out) const;
+  void link_transforms(std::vector<LinkPose3>& out) const;  // planar mode: z = the body origin's height
   void link_velocities(std::vector<Vec2>& linear, std::vector<double>& angular) const;
   void joint_angles(std::vector<double>& out) const;
   void joint_rates(std::vector<double>& out) const;

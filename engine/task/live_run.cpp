@@ -7,8 +7,16 @@
 
 namespace squama {
 
-LiveRun::LiveRun(const SimModel& model, LiveRunOptions options)
-    : options_(options), sim_(model), gait_(model.project().joints.size()) {
+LiveRun::LiveRun(const SimModel& model, LiveRunOptions options, ActionRule policy)
+    : options_(options), gait_(model.project().joints.size()) {
+  if (model.project().task.type == TaskType::point_navigation) {
+    nav_ = std::make_unique<PointNavigation>(model, model.project().design.orientation);
+    policy_ = std::move(policy);
+    obs_.resize(nav_->observation_size());
+    action_.resize(nav_->action_size());
+  } else {
+    sim_ = std::make_unique<Simulator>(model);
+  }
   set_speed(options_.speed);
   set_frame_dt(options_.frame_dt);
   options_.history_frames = std::max<size_t>(options_.history_frames, 2);
@@ -19,8 +27,19 @@ void LiveRun::set_speed(double speed) { options_.speed = std::clamp(speed, 1e-3,
 
 void LiveRun::set_frame_dt(double seconds) { options_.frame_dt = std::clamp(seconds, 0.0, 0.25); }
 
+const char* LiveRun::controller() const {
+  if (nav_) return policy_ ? "policy" : "zero actions (no policy)";
+  return model().project().task.type == TaskType::open_loop ? "open-loop gait" : "rest angles held";
+}
+
 void LiveRun::reset() {
-  sim_.reset();
+  if (nav_) {
+    rng_ = Rng(options_.seed, 0);
+    nav_->reset(rng_);
+    phase_ = 0;
+  } else {
+    sim_->reset();
+  }
   sim_goal_ = 0.0;
   history_.clear();
   error_.clear();
@@ -30,12 +49,20 @@ void LiveRun::reset() {
 }
 
 void LiveRun::record() {
+  const Simulator& sim = this->sim();
   LiveFrame f;
-  f.t = sim_.time();
-  sim_.link_poses(f.links);
-  f.com = sim_.center_of_mass();
-  sim_.contact_forces(force_buffer_);
-  const std::vector<ContactPoint>& contacts = sim_.model().contacts();
+  f.t = sim.time();
+  sim.link_poses(f.links);
+  sim.link_transforms(f.bodies);
+  if (!sim.model().contact_mode())  // planar bodies move in z = 0: show them resting on the ground
+    for (size_t i = 0; i < f.bodies.size(); ++i) f.bodies[i].p[2] += 0.5 * sim.model().project().links[i].height;
+  f.com = sim.center_of_mass();
+  sim.contact_forces(force_buffer_);
+  if (nav_) {
+    f.targets.push_back(nav_->target());
+    f.targets_reached = nav_->metrics().targets_reached;
+  }
+  const std::vector<ContactPoint>& contacts = sim.model().contacts();
   f.forces.reserve(contacts.size());
   for (size_t c = 0; c < contacts.size(); ++c)
     f.forces.push_back({f.links[contacts[c].link].to_world(contacts[c].local), force_buffer_[c]});
@@ -44,20 +71,36 @@ void LiveRun::record() {
   cursor_ = history_.size() - 1;
 }
 
+void LiveRun::physics_step() {
+  if (nav_) {
+    if (phase_ == 0) {
+      nav_->observe(obs_.data());
+      std::fill(action_.begin(), action_.end(), 0.0);
+      if (policy_) policy_(obs_.data(), action_.data());
+      nav_->begin_step(action_.data());
+    }
+    nav_->advance();
+    if (++phase_ == nav_->steps_per_control()) {
+      nav_->finish_step(rng_);  // rewards and the episode limit do not matter here
+      phase_ = 0;
+    }
+    return;
+  }
+  const Project& p = sim_->model().project();
+  if (p.task.type == TaskType::open_loop) {
+    gait_references(p, sim_->time(), gait_);
+    sim_->set_targets(gait_);
+  }
+  sim_->step();
+}
+
 void LiveRun::simulate(double seconds) {
   if (!error_.empty() || seconds <= 0) return;
-  const Project& p = sim_.model().project();
-  const double h = p.sim.time_step;
+  const double h = model().project().sim.time_step;
   sim_goal_ += seconds;
   const long target_steps = std::lround(sim_goal_ / h);
   try {
-    while (sim_.steps_taken() < target_steps) {
-      if (p.task.type == TaskType::open_loop) {
-        gait_references(p, sim_.time(), gait_);
-        sim_.set_targets(gait_);
-      }
-      sim_.step();
-    }
+    while (sim().steps_taken() < target_steps) physics_step();
   } catch (const SimulationDiverged& e) {
     error_ = e.what();
     playing_ = false;

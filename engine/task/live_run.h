@@ -1,16 +1,26 @@
 // The driver behind the workbench's live simulation view and `squama render
-// --view simulation` without a trajectory: it runs a project's open-loop gait
-// frame by frame (play, pause, step, speed) and keeps a bounded history of
-// sampled frames so that the view can scrub back and replay exactly what was
-// simulated. Plain engine code: no GUI, testable frame by frame.
+// --view simulation` without a trajectory: it runs a project frame by frame
+// (play, pause, step, speed) and keeps a bounded history of sampled frames so
+// that the view can scrub back and replay exactly what was simulated. Plain
+// engine code: no GUI, testable frame by frame.
+//
+// What moves the joints depends on the project's task: an open-loop gait is
+// followed; point navigation runs the task (paper Sec. 7: targets drawn from
+// options.seed, regenerated on arrival, no episode limit) with a policy's
+// action rule, or with zero actions (joints held mid-range) when there is no
+// policy; any other task holds the rest angles.
 #pragma once
 
+#include <cstdint>
 #include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "engine/learn/evaluate.h"
 #include "engine/model/link_pose.h"
 #include "engine/sim/simulator.h"
+#include "engine/task/point_navigation.h"
 
 namespace squama {
 
@@ -24,23 +34,31 @@ struct ContactForce {
 struct LiveFrame {
   double t = 0.0;                    // s, simulated time
   std::vector<LinkPose> links;       // one per link
+  std::vector<LinkPose3> bodies;     // the same links in 3D (lift and tilt in contact mode)
   Vec2 com;                          // m
   std::vector<ContactForce> forces;  // model().contacts() order
   std::vector<Vec2> targets;         // task targets (empty for open-loop gaits)
+  int targets_reached = 0;           // point navigation: arrivals so far
 };
 
 struct LiveRunOptions {
   double frame_dt = 1.0 / 30.0;  // s of wall time per frame
   double speed = 1.0;            // simulated seconds per wall second
   size_t history_frames = 4000;  // oldest frames are dropped beyond this
+  std::uint64_t seed = 1;        // point navigation: target placement
 };
 
 class LiveRun {
  public:
   // `model` must outlive the run. Starts paused at t = 0 with one frame.
-  explicit LiveRun(const SimModel& model, LiveRunOptions options = {});
+  // `policy` (point navigation only; ignored otherwise) maps the task's
+  // observation to actions; null means zero actions.
+  explicit LiveRun(const SimModel& model, LiveRunOptions options = {}, ActionRule policy = nullptr);
 
-  const SimModel& model() const { return sim_.model(); }
+  const SimModel& model() const { return sim().model(); }
+  // What drives the joints, for the view's caption: "open-loop gait",
+  // "policy", "zero actions (no policy)" or "rest angles held".
+  const char* controller() const;
   const LiveRunOptions& options() const { return options_; }
   void set_speed(double speed);           // clamped to 1e-3..1e3
   void set_frame_dt(double seconds);      // clamped to 0..0.25 s (the GUI passes its frame time)
@@ -73,14 +91,21 @@ class LiveRun {
   // COM path from the oldest kept frame up to the shown one.
   std::vector<Vec2> com_trace() const;
   // Time of the simulator (the newest frame).
-  double sim_time() const { return sim_.time(); }
+  double sim_time() const { return sim().time(); }
 
  private:
+  const Simulator& sim() const { return nav_ ? nav_->simulator() : *sim_; }
   void simulate(double seconds);
+  void physics_step();
   void record();
 
   LiveRunOptions options_;
-  Simulator sim_;
+  std::unique_ptr<Simulator> sim_;       // open loop / rest angles
+  std::unique_ptr<PointNavigation> nav_;  // point navigation (owns its simulator)
+  ActionRule policy_;
+  Rng rng_;
+  int phase_ = 0;  // physics steps into the current control step
+  std::vector<double> obs_, action_;
   std::deque<LiveFrame> history_;
   size_t cursor_ = 0;
   bool playing_ = false;

@@ -63,4 +63,15 @@ void NavTrajectory::record(int episode, int step, const PointNavigation& env) {
   csv += "\n";
 }
 
+ActionRule navigation_policy_rule(const Policy& policy, const Project& project, const std::string& file) {
+  const int links = static_cast<int>(project.links.size()), joints = static_cast<int>(project.joints.size());
+  const int observations = 2 * links + 2 * joints + 2;
+  if (policy.ac.observations() != observations || policy.ac.actions() != joints)
+    throw UserError(fmt::format(
+        "{}: the policy has {} observations and {} actions; {} ({} links, {} joints) needs {} and {}", file,
+        policy.ac.observations(), policy.ac.actions(), project.source_file.empty() ? project.name : project.source_file,
+        links, joints, observations, joints));
+  return deterministic_policy(policy);
+}
+
 }  // namespace squama

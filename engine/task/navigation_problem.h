@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "engine/learn/evaluate.h"
 #include "engine/learn/policy_json.h"
 #include "engine/scale/scale_library.h"
 #include "engine/task/point_navigation.h"
@@ -33,6 +34,11 @@ struct NavigationProblem {
 NavigationProblem load_navigation_problem(const std::string& project_file,
                                           const std::string& design_file,
                                           const ScaleLibrary& scales);
+
+// The deterministic action rule of `policy` on `project`'s point-navigation
+// task. Throws UserError naming `file` when the policy's observation or
+// action count does not fit the project (another robot's policy).
+ActionRule navigation_policy_rule(const Policy& policy, const Project& project, const std::string& file);
 
 // trajectory.csv of an evaluation: one row per control step (step -1: after reset)
 //   episode, step, t, head_x, head_y, head_theta, target_x, target_y, targets_reached,

@@ -67,17 +67,13 @@ void PointNavigation::action_to_targets(const double* action, std::vector<double
   }
 }
 
-StepResult PointNavigation::step(const double* action, Rng& rng) {
-  StepResult r;
+void PointNavigation::begin_step(const double* action) {
   action_to_targets(action, refs_);
   sim_.set_targets(refs_);
-  try {
-    sim_.run(sim_.model().steps_per_control());
-  } catch (const SimulationDiverged&) {
-    metrics_.diverged = true;
-    r.terminated = true;
-    return r;
-  }
+}
+
+StepResult PointNavigation::finish_step(Rng& rng) {
+  StepResult r;
   ++steps_;
   q_prev_.swap(q_);
   sim_.joint_angles(q_);
@@ -94,6 +90,19 @@ StepResult PointNavigation::step(const double* action, Rng& rng) {
   metrics_.seconds = sim_.time();
   r.truncated = steps_ >= max_steps_;
   return r;
+}
+
+StepResult PointNavigation::step(const double* action, Rng& rng) {
+  begin_step(action);
+  try {
+    sim_.run(steps_per_control());
+  } catch (const SimulationDiverged&) {
+    metrics_.diverged = true;
+    StepResult r;
+    r.terminated = true;
+    return r;
+  }
+  return finish_step(rng);
 }
 
 }  // namespace squama

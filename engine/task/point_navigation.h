@@ -38,6 +38,14 @@ class PointNavigation final : public Environment {
   StepResult step(const double* action, Rng& rng) override;
   const NavMetrics& metrics() const override { return metrics_; }
 
+  // step() in three phases, for a viewer that draws every physics step:
+  // begin_step(action), advance() steps_per_control() times (it throws
+  // SimulationDiverged), then finish_step(rng). step() is exactly this.
+  void begin_step(const double* action);
+  void advance() { sim_.step(); }
+  int steps_per_control() const { return sim_.model().steps_per_control(); }
+  StepResult finish_step(Rng& rng);
+
   Vec2 head() const;
   Vec2 target() const { return target_; }
   const Simulator& simulator() const { return sim_; }

@@ -7,6 +7,7 @@
 
 #include "app/gui/offscreen_renderer.h"
 #include "app/gui/workbench.h"
+#include "engine/learn/policy_json.h"
 #include "engine/scene/palette.h"
 #include "engine/util/atomic_file.h"
 #include "test_paths.h"
@@ -58,6 +59,69 @@ TEST_CASE("gui: the simulation tab plays the gait live and scrubs back") {
   r.render_ui([&] { gui::draw_workbench(wb); });
   CHECK(wb.simulation.built_from.links[0].mass == 0.2);
   CHECK(wb.simulation.run->frame_count() == 1);
+}
+
+namespace {
+
+// Pixels of any shade of the link colour (the 3D view shades faces).
+size_t count_link_shades(const gui::Image& img) {
+  const scene::Color c = scene::palette::link_fill;
+  size_t n = 0;
+  for (size_t i = 0; i + 3 < img.rgba.size(); i += 4) {
+    const double k = img.rgba[i + 2] / double(c.b);
+    n += k > 0.3 && std::abs(img.rgba[i] - k * c.r) < 6 && std::abs(img.rgba[i + 1] - k * c.g) < 6;
+  }
+  return n;
+}
+
+void write_policy(const fs::path& file, int observations, int actions, std::uint64_t seed) {
+  ActorCritic ac = make_actor_critic(observations, actions, {8});
+  Rng rng(seed);
+  init_actor_critic(ac, rng);
+  ObsNormalizer norm{RunningMeanStd(observations)};
+  const ActionScaling scaling = joint_limit_scaling(std::vector<double>(actions, -1.0), std::vector<double>(actions, 1.0));
+  write_file_atomic(file, policy_json(ac, norm, scaling, nlohmann::json::array()).dump());
+}
+
+}  // namespace
+
+TEST_CASE("gui: contact mode opens in the 3D view and the top view is one click away") {
+  gui::Workbench wb = gui::open_workbench(test::project_path("three_link_square_contact.toml").string(), kScales);
+  gui::OffscreenRenderer r(900, 600);
+  gui::Image img = r.render_ui([&] { gui::draw_workbench(wb); });
+  REQUIRE(wb.simulation.run);
+  CHECK(gui::shows_3d(wb.simulation, wb.project));
+  CHECK(count_link_shades(img) > 300);
+  wb.simulation.view = 1;
+  CHECK_FALSE(gui::shows_3d(wb.simulation, wb.project));
+  img = r.render_ui([&] { gui::draw_workbench(wb); });
+  CHECK(count_near(img, scene::palette::link_fill) > 300);
+}
+
+TEST_CASE("gui: point navigation runs a loaded policy live and draws the target") {
+  const fs::path dir = test::temp_dir("gui_nav_policy");
+  write_policy(dir / "policy.json", 12, 2, 3);  // three links, two joints: 2*3 + 2*2 + 2 observations
+  gui::Workbench wb =
+      gui::open_workbench(test::project_path("three_link_nav.toml").string(), kScales, (dir / "policy.json").string());
+  gui::OffscreenRenderer r(900, 600);
+  r.render_ui([&] { gui::draw_workbench(wb); });
+  REQUIRE(wb.simulation.run);
+  CHECK(std::string(wb.simulation.run->controller()) == "policy");
+  wb.simulation.run->set_playing(true);
+  gui::Image img;
+  for (int i = 0; i < 40; ++i) img = r.render_ui([&] { gui::draw_workbench(wb); });
+  CHECK(wb.simulation.run->current().targets.size() == 1);
+  CHECK(count_near(img, scene::palette::target, 30) > 20);
+  // Another robot's policy is refused, naming the file; no simulation runs.
+  write_policy(dir / "other.json", 10, 1, 4);
+  wb.simulation.policy_file = (dir / "other.json").string();
+  r.render_ui([&] { gui::draw_workbench(wb); });
+  CHECK_FALSE(wb.simulation.run);
+  CHECK(wb.simulation.build_error.find("other.json: the policy has 10 observations") != std::string::npos);
+  wb.simulation.policy_file.clear();
+  r.render_ui([&] { gui::draw_workbench(wb); });
+  REQUIRE(wb.simulation.run);
+  CHECK(std::string(wb.simulation.run->controller()) == "zero actions (no policy)");
 }
 
 TEST_CASE("gui: the run monitor plots a run folder and picks up rows as they are written") {

@@ -11,7 +11,9 @@
 #include "engine/scene/friction_chart.h"
 #include "engine/io/trajectory.h"
 #include "engine/scene/palette.h"
+#include "engine/scene/robot3d_scene.h"
 #include "engine/scene/robot_scene.h"
+#include "engine/task/live_run.h"
 #include "engine/scene/topology_scene.h"
 #include "engine/scene/view.h"
 #include "png_probe.h"
@@ -49,6 +51,37 @@ TEST_CASE("render: simulation view shows every link of the rest pose where the v
   for (const LinkPose& q : poses) CHECK(png.near(view.to_pixel(q.origin()), scene::palette::link_fill, 0, 6));
   // ... and not far outside the robot: 0.1 m ahead of the head is ground.
   CHECK_FALSE(png.near(view.to_pixel({0.1, 0.0}), scene::palette::link_fill, 0, 6));
+}
+
+TEST_CASE("render: the 3D simulation view of a contact-mode project shows each link where the camera puts it") {
+  const std::string contact = test::project_path("three_link_square_contact.toml").string();
+  fs::path dir = test::temp_dir("render_sim3d");
+  auto r = test::run_squama("render '" + contact + "' --view simulation3d --time 0.5 --width 640 --height 480 --out '" +
+                            (dir / "sim3d.png").string() + "'");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  Png png = load_png(dir / "sim3d.png");
+  Project p = read_project(contact, test::shipped_scales());
+  SimModel model(p, test::shipped_scales());
+  LiveRun live(model);
+  live.simulate_to(0.5);
+  const std::vector<LinkPose3>& bodies = live.current().bodies;
+  const scene::Scene s = scene::robot3d_scene(p, bodies, {});
+  const scene::OrbitProjection cam = scene::robot3d_camera(p, bodies, {});
+  const scene::View view = scene::fit_view(s, 640, 480);
+  const auto link_shade = [](int red, int green, int blue) {
+    const double k = blue / double(scene::palette::link_fill.b);
+    return k > 0.3 && std::abs(red - k * scene::palette::link_fill.r) < 6 &&
+           std::abs(green - k * scene::palette::link_fill.g) < 6;
+  };
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    Vec2 q;
+    REQUIRE(cam.project(bodies[i].to_world({0, 0, 0.5 * p.links[i].height}), q));
+    INFO("link " << i);
+    CHECK(png.near_if(view.to_pixel(q), 1, link_shade));
+  }
+  // The robot is small in the middle of the ground: the corners are not link-coloured.
+  CHECK_FALSE(png.near_if({4, 4}, 3, link_shade));
 }
 
 TEST_CASE("render: friction view draws the raw profile through its radar points") {

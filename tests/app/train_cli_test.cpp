@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "engine/scene/palette.h"
 #include "engine/util/atomic_file.h"
+#include "png_probe.h"
 #include "test_paths.h"
 
 using squama::test::run_squama;
@@ -48,6 +50,29 @@ TEST_CASE(
   INFO(d.output);
   CHECK(d.exit_code == 0);
   CHECK(fs::exists(out / "bundle" / "policy.json"));
+
+  // The run folder renders: its project.toml with its policy.json driving
+  // the live simulation; the target ring is drawn.
+  CHECK(fs::exists(out / "project.toml"));
+  auto v = run_squama("render " + q(out) + " --view simulation --time 2 --width 320 --height 240 --out " +
+                      q(out / "nav.png"));
+  INFO(v.output);
+  REQUIRE(v.exit_code == 0);
+  squama::test::Png png = squama::test::load_png(out / "nav.png");
+  int green = 0;
+  for (int y = 0; y < png.height; ++y)
+    for (int x = 0; x < png.width; ++x) {
+      const unsigned char* c = png.at(x, y);
+      const auto t = squama::scene::palette::target;
+      green += std::abs(c[0] - t.r) + std::abs(c[1] - t.g) + std::abs(c[2] - t.b) < 40;
+    }
+  CHECK(green > 20);
+  auto bad = run_squama("render " + q(squama::test::project_path("three_link_square_rearward.toml")) +
+                        " --view simulation --time 1 --policy " + q(out / "policy.json") + " --out " +
+                        q(out / "bad.png"));
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.output.find("no point_navigation task") != std::string::npos);
+  CHECK_FALSE(fs::exists(out / "bad.png"));
 }
 
 TEST_CASE("train cli: resuming with other options names the checkpoint field and exits 2") {

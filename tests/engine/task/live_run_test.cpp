@@ -106,3 +106,84 @@ TEST_CASE("live run: friction arrows are drawn at every contact while the robot 
   for (const scene::Polyline& l : s.polylines) com_trace = com_trace || l.points.size() == run.com_trace().size();
   CHECK(com_trace);
 }
+
+namespace {
+
+const Project& navigation() {
+  static const Project p = test::shipped_project("three_link_nav.toml");
+  return p;
+}
+
+// A fixed action rule that depends on the observation, so any difference in
+// what the live run observes changes the motion.
+void steer(const double* obs, double* action, int observations, int actions) {
+  for (int j = 0; j < actions; ++j) action[j] = std::tanh(3.0 * obs[observations - 2 + (j % 2)] + 0.5 * j);
+}
+
+}  // namespace
+
+TEST_CASE("live run: point navigation plays the task exactly as the environment steps it") {
+  SimModel model(navigation(), library());
+  PointNavigation env(model, navigation().design.orientation);
+  const int no = env.observation_size(), na = env.action_size();
+  ActionRule rule = [no, na](const double* obs, double* action) { steer(obs, action, no, na); };
+  LiveRunOptions options;
+  options.seed = 7;
+  LiveRun live(model, options, rule);
+  REQUIRE(std::string(live.controller()) == "policy");
+  const int control_steps = 8;
+  live.simulate_to(control_steps * env.control_period());
+
+  SimModel model2(navigation(), library());
+  PointNavigation direct(model2, navigation().design.orientation);
+  Rng rng(7, 0);
+  direct.reset(rng);
+  REQUIRE(live.frame(0).targets.size() == 1);
+  CHECK(live.frame(0).targets[0].x == direct.target().x);
+  CHECK(live.frame(0).targets[0].y == direct.target().y);
+  std::vector<double> obs(no), action(na);
+  for (int k = 0; k < control_steps; ++k) {
+    direct.observe(obs.data());
+    rule(obs.data(), action.data());
+    direct.step(action.data(), rng);
+  }
+  std::vector<LinkPose> poses;
+  direct.simulator().link_poses(poses);
+  CHECK(live.current().links[0] == poses[0]);
+  CHECK(live.current().links[2] == poses[2]);
+  CHECK(live.current().targets[0].x == direct.target().x);
+  CHECK(live.current().targets_reached == direct.metrics().targets_reached);
+}
+
+TEST_CASE("live run: a navigation target is replaced on every arrival and counted") {
+  // Targets placed inside the arrival radius: every control step arrives.
+  Project p = navigation();
+  p.task.target_distance = 0.5 * p.task.arrival_radius;
+  SimModel model(p, library());
+  LiveRun live(model);
+  CHECK(std::string(live.controller()) == "zero actions (no policy)");
+  const Vec2 first = live.current().targets.at(0);
+  live.simulate_to(4 * model.steps_per_control() * p.sim.time_step);
+  CHECK(live.current().targets_reached == 4);
+  CHECK(norm(live.current().targets.at(0) - first) > 1e-6);
+  const scene::Scene s = scene::live_run_scene(live);
+  bool titled = false, ringed = false;
+  for (const scene::Label& l : s.labels) titled = titled || l.text.find("targets reached: 4") != std::string::npos;
+  for (const scene::Circle& c : s.circles)
+    ringed = ringed || (c.outline == scene::palette::target && c.radius == p.task.arrival_radius &&
+                        c.center.x == live.current().targets[0].x);
+  CHECK(titled);
+  CHECK(ringed);
+}
+
+TEST_CASE("live run: open-loop gaits are labelled and draw no target") {
+  SimModel model(rearward(), library());
+  LiveRun live(model);
+  CHECK(std::string(live.controller()) == "open-loop gait");
+  live.simulate_to(0.5);
+  CHECK(live.current().targets.empty());
+  REQUIRE(live.current().bodies.size() == rearward().links.size());
+  // Planar bodies rest on the ground in the 3D view: centres at half height.
+  CHECK(live.current().bodies[0].p[2] == Approx(0.5 * rearward().links[0].height));
+  CHECK(live.current().bodies[0].p[0] == live.current().links[0].x);
+}
