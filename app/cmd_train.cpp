@@ -1,14 +1,28 @@
 // `squama train PROJECT [--design FILE] --steps N --seed S --out DIR [--resume] [--workers N]`
+#include <chrono>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "app/commands.h"
 #include "engine/io/data_dir.h"
 #include "engine/io/project_writer.h"
+#include "engine/util/angles.h"
+#include "engine/util/atomic_file.h"
 #include "engine/learn/train_run.h"
 #include "engine/rollout/rollout.h"
 #include "engine/task/navigation_problem.h"
 
 namespace squama::app {
+
+namespace {
+
+nlohmann::json orientation_deg(const Project& p) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double d : p.design.orientation) out.push_back(d * 180.0 / kPi);
+  return out;
+}
+
+}  // namespace
 
 void add_train_command(CLI::App& app) {
   struct Options {
@@ -56,16 +70,32 @@ void add_train_command(CLI::App& app) {
     o.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
     std::fprintf(stderr, "training %s: %d iterations of %d control steps on %d workers\n",
                  opt->project.c_str(), cfg.iterations(), cfg.batch(), o.workers);
-    // The project as trained (design applied): `squama render DIR`, `squama gui DIR`.
+    // The project as trained (design applied): `squama render DIR`, `squama gui DIR`;
+    // and the run manifest, completed when the run finishes.
     write_project(p.project, opt->out + "/project.toml");
+    const auto t0 = std::chrono::steady_clock::now();
+    nlohmann::json manifest = {{"command", "train"},
+                               {"method", "ppo"},
+                               {"squama_version", SQUAMA_VERSION},
+                               {"project", opt->project},
+                               {"orientation_deg", orientation_deg(p.project)},
+                               {"seed", opt->seed},
+                               {"control_steps", cfg.total_steps},
+                               {"workers", o.workers},
+                               {"resumed", opt->resume},
+                               {"finished", false}};
+    write_file_atomic(opt->out + "/run.json", manifest.dump(2) + "\n");
     TrainRunResult r = train_run(
         cfg, [&p] { return p.make_env(); }, o);
+    manifest["finished"] = r.finished;
+    manifest["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_file_atomic(opt->out + "/run.json", manifest.dump(2) + "\n");
     const NavSummary& s = r.eval.summary;
     std::printf(
         "eval: success rate %.3f, %d targets in %d episodes, speed %.4f m/s (%.4f body lengths/s), "
         "net speed %.4f m/s\n",
         s.success_rate, s.targets_reached, s.episodes, s.speed, s.speed_body_lengths, s.net_speed);
-    std::printf("wrote %s/policy.json, curves.csv, eval.json, checkpoint.json, project.toml\n", opt->out.c_str());
+    std::printf("wrote %s/policy.json, curves.csv, eval.json, checkpoint.json, project.toml, run.json\n", opt->out.c_str());
   });
 }
 

@@ -20,7 +20,8 @@ void range_of(const CsvTable& t, int c, double& lo, double& hi) {
     }
 }
 
-void add_ticks(Scene& s, const std::vector<double>& ticks, bool x_axis, const ChartAxes& a) {
+void add_ticks(Scene& s, bool x_axis, const ChartAxes& a) {
+  const std::vector<double>& ticks = x_axis ? a.x_ticks : a.y_ticks;
   double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
   for (double v : ticks) {
     Vec2 p = x_axis ? a.to_chart(v, a.y_lo) : a.to_chart(a.x_lo, v);
@@ -45,7 +46,7 @@ ChartAxes chart_axes(const CsvTable& t, int xc, const std::vector<int>& ycs) {
   if (!std::isfinite(xlo)) xlo = 0, xhi = 1;
   if (!std::isfinite(ylo)) ylo = 0, yhi = 1;
   std::vector<double> xt = nice_ticks(xlo, xhi, 6), yt = nice_ticks(ylo, yhi, 5);
-  return {xt.front(), xt.back(), yt.front(), yt.back()};
+  return {xt.front(), xt.back(), yt.front(), yt.back(), xt, yt};
 }
 
 std::vector<int> numeric_columns_except(const CsvTable& t, int xc) {
@@ -55,7 +56,8 @@ std::vector<int> numeric_columns_except(const CsvTable& t, int xc) {
   return out;
 }
 
-Scene curves_scene(const CsvTable& t, int xc, const std::vector<int>& ycs, const std::string& title) {
+Scene curves_scene(const CsvTable& t, int xc, const std::vector<int>& ycs, const std::string& title,
+                   int first_colour) {
   const int n = static_cast<int>(t.columns.size());
   if (xc < 0 || xc >= n) throw UserError(t.file + ": no x column to plot");
   if (ycs.empty()) throw UserError(t.file + ": no numeric column to plot against '" + t.columns[xc] + "'");
@@ -64,11 +66,11 @@ Scene curves_scene(const CsvTable& t, int xc, const std::vector<int>& ycs, const
   Scene s;
   s.title = title.empty() ? t.file : title;
   ChartAxes a = chart_axes(t, xc, ycs);
-  add_ticks(s, nice_ticks(a.x_lo, a.x_hi, 6), true, a);
-  add_ticks(s, nice_ticks(a.y_lo, a.y_hi, 5), false, a);
+  add_ticks(s, true, a);
+  add_ticks(s, false, a);
   s.polylines.push_back({{{0, kPlotHeight}, {0, 0}, {kPlotWidth, 0}}, palette::ink, 1.5f});
   for (size_t i = 0; i < ycs.size(); ++i) {
-    Color c = palette::series(static_cast<int>(i));
+    Color c = palette::series(first_colour + static_cast<int>(i));
     Polyline line{{}, c, 2.0f};
     auto flush = [&] {
       if (line.points.size() > 1) s.polylines.push_back(line);
@@ -82,13 +84,14 @@ Scene curves_scene(const CsvTable& t, int xc, const std::vector<int>& ycs, const
     }
     if (line.points.size() == 1) s.circles.push_back({line.points[0], 0.008, c, c, 1.0f});
     flush();
+    if (ycs.size() == 1) continue;  // the title names the only series
     Vec2 key{kPlotWidth + 0.05, kPlotHeight - 0.06 * static_cast<double>(i)};
     s.polylines.push_back({{key, key + Vec2{0.06, 0}}, c, 3.0f});
     s.labels.push_back({key + Vec2{0.08, 0}, t.columns[ycs[i]], palette::ink, Align::left, 13.0f});
   }
   s.labels.push_back({{0.5 * kPlotWidth, -0.14}, t.columns[xc], palette::ink, Align::center, 13.0f});
   s.labels.push_back({{0.5 * kPlotWidth, kPlotHeight + 0.07}, s.title, palette::ink, Align::center, 14.0f});
-  s.extent = {{-0.22, -0.2}, {kPlotWidth + 0.45, kPlotHeight + 0.12}};
+  s.extent = {{-0.22, -0.2}, {kPlotWidth + (ycs.size() > 1 ? 0.45 : 0.08), kPlotHeight + 0.12}};
   return s;
 }
 

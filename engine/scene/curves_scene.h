@@ -1,5 +1,5 @@
 // A line chart of CSV columns: y columns against an x column, with axes,
-// round ticks, grid, a legend and a title. Data is mapped into a plot box of
+// round ticks, grid, a legend (for more than one series) and a title. Data is mapped into a plot box of
 // kPlotWidth x kPlotHeight chart units (origin at the lower left), so the
 // picture keeps its proportions whatever the data ranges are.
 #pragma once
@@ -17,6 +17,7 @@ inline constexpr double kPlotHeight = 1.0;
 
 struct ChartAxes {
   double x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;  // data range shown (tick-rounded)
+  std::vector<double> x_ticks, y_ticks;            // inside the range, ends included
   Vec2 to_chart(double x, double y) const {
     return {kPlotWidth * (x - x_lo) / (x_hi - x_lo), kPlotHeight * (y - y_lo) / (y_hi - y_lo)};
   }
@@ -29,7 +30,8 @@ ChartAxes chart_axes(const CsvTable& table, int x_column, const std::vector<int>
 std::vector<int> numeric_columns_except(const CsvTable& table, int x_column);
 
 // Throws UserError when a column index is out of range or no y column is given.
+// Series i is drawn in palette::series(first_colour + i).
 Scene curves_scene(const CsvTable& table, int x_column, const std::vector<int>& y_columns,
-                   const std::string& title = "");
+                   const std::string& title = "", int first_colour = 0);
 
 }  // namespace squama::scene

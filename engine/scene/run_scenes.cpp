@@ -18,8 +18,23 @@ bool has_data(const CsvTable& t, int c) {
 
 }  // namespace
 
+Vec2 run_curves_offset(int index, int count) {
+  const int columns = count > 2 ? 2 : 1;
+  return {kChartColumnStride * (index % columns), -kChartStride * (index / columns)};
+}
+
 Scene run_curves_scene(const CsvTable& t, const std::string& title) {
-  return curves_scene(t, 0, numeric_columns_except(t, 0), title);
+  const std::vector<int> columns = numeric_columns_except(t, 0);
+  if (columns.empty()) return curves_scene(t, 0, columns, title);  // throws, naming the file
+  Scene out;
+  out.title = title.empty() ? t.file : title;
+  const int n = static_cast<int>(columns.size());
+  for (int i = 0; i < n; ++i) {
+    const std::string name = t.columns[columns[i]];
+    Scene s = curves_scene(t, 0, {columns[i]}, i == 0 ? out.title + ": " + name : name, i);
+    append(out, s, run_curves_offset(i, n));
+  }
+  return out;
 }
 
 Scene design_history_scene(const CsvTable& t, const std::string& title) {

@@ -11,13 +11,19 @@
 
 namespace squama::scene {
 
-// Every numeric column against the first. UserError when there is none.
+// Every numeric column against the first, one chart each (small multiples,
+// each on its own y axis: a run's columns have unrelated scales), in a grid
+// two charts wide when there are more than two; chart i in series colour i.
+// UserError when there is no numeric column.
 Scene run_curves_scene(const CsvTable& curves, const std::string& title = "");
+// Where chart `index` of `count` sits in run_curves_scene (chart units).
+Vec2 run_curves_offset(int index, int count);
 
 // x = the `iteration` column (else the first). UserError when no chart has data.
 Scene design_history_scene(const CsvTable& history, const std::string& title = "");
 
-// Vertical distance between stacked charts, chart units.
+// Vertical and horizontal distance between stacked charts, chart units.
 inline constexpr double kChartStride = 1.45;
+inline constexpr double kChartColumnStride = 2.1;
 
 }  // namespace squama::scene

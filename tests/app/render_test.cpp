@@ -13,6 +13,7 @@
 #include "engine/scene/palette.h"
 #include "engine/scene/robot3d_scene.h"
 #include "engine/scene/robot_scene.h"
+#include "engine/scene/run_scenes.h"
 #include "engine/task/live_run.h"
 #include "engine/scene/topology_scene.h"
 #include "engine/scene/view.h"
@@ -117,11 +118,14 @@ TEST_CASE("render: curves view plots the CSV's numeric columns") {
   std::ofstream(dir / "log.csv") << "step,reward,loss\n0,0,1\n1,1,0.5\n2,4,0.25\n3,9,0.125\n";
   Png png = render("--view curves --csv '" + (dir / "log.csv").string() + "'", dir / "curves.png");
   CsvTable t = read_csv((dir / "log.csv").string());
-  scene::Scene s = scene::curves_scene(t, 0, {1, 2});
-  scene::View view = scene::fit_view(s, 800, 600);
-  scene::ChartAxes axes = scene::chart_axes(t, 0, {1, 2});
-  CHECK(png.near(view.to_pixel(axes.to_chart(2, 4)), scene::palette::series(0)));
-  CHECK(png.near(view.to_pixel(axes.to_chart(1, 0.5)), scene::palette::series(1)));
+  // One chart per column, each on its own axes: reward above, loss below.
+  scene::View view = scene::fit_view(scene::run_curves_scene(t), 800, 600);
+  const scene::ChartAxes reward = scene::chart_axes(t, 0, {1}), loss = scene::chart_axes(t, 0, {2});
+  CHECK(reward.y_hi == 10);
+  CHECK(loss.y_hi == 1);  // not squashed by the other column's range
+  CHECK(png.near(view.to_pixel(reward.to_chart(2, 4) + scene::run_curves_offset(0, 2)), scene::palette::series(0)));
+  CHECK(png.near(view.to_pixel(loss.to_chart(1, 0.5) + scene::run_curves_offset(1, 2)), scene::palette::series(1)));
+  CHECK(png.near(view.to_pixel(loss.to_chart(3, 0.125) + scene::run_curves_offset(1, 2)), scene::palette::series(1)));
 }
 
 TEST_CASE("render: a trajectory gives frame sequences and an animated GIF") {

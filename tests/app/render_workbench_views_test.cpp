@@ -81,8 +81,10 @@ TEST_CASE("render: a run folder's curves.csv and design history") {
   test::Png curves = render(kRun, "--view curves", dir / "curves.png");
   CsvTable t = read_csv(kRun + "/curves.csv");
   scene::View view = scene::fit_view(scene::run_curves_scene(t), 800, 600);
-  scene::ChartAxes axes = scene::chart_axes(t, 0, {1, 2, 3});
-  CHECK(curves.near(view.to_pixel(axes.to_chart(6000, 0.9)), scene::palette::series(0)));
+  scene::ChartAxes axes = scene::chart_axes(t, 0, {1});
+  const int charts = static_cast<int>(scene::numeric_columns_except(t, 0).size());
+  CHECK(curves.near(view.to_pixel(axes.to_chart(6000, 0.9) + scene::run_curves_offset(0, charts)),
+                    scene::palette::series(0)));
 
   test::Png history = render(kRun, "--view history --height 900", dir / "history.png");
   CsvTable h = read_csv(kRun + "/design_history.csv");

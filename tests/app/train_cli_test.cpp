@@ -30,8 +30,13 @@ TEST_CASE(
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK(r.output.find("ETA") != std::string::npos);
-  for (const char* f : {"policy.json", "curves.csv", "eval.json", "checkpoint.json"})
+  for (const char* f : {"policy.json", "curves.csv", "eval.json", "checkpoint.json", "project.toml", "run.json"})
     CHECK(fs::exists(out / f));
+  auto manifest = nlohmann::json::parse(squama::read_file(out / "run.json"));
+  CHECK(manifest["finished"] == true);
+  CHECK(manifest["seed"] == 3);
+  CHECK(manifest["control_steps"] == 2048);
+  CHECK(manifest["orientation_deg"].size() == 3);
   auto eval = nlohmann::json::parse(squama::read_file(out / "eval.json"));
   CHECK(eval["episodes"] == 2);
   CHECK(eval.contains("speed_m_s"));
