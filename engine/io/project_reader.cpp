@@ -225,9 +225,10 @@ void read_task(TomlTable& root, Project& p) {
                                     : TaskType::point_navigation;
   if (task.type == TaskType::open_loop) {
     std::string obj =
-        t->choice_or("objective", {"forward_distance", "turning", "displacement"}, "forward_distance");
+        t->choice_or("objective", {"forward_distance", "turning", "rotation", "displacement"}, "forward_distance");
     task.objective = obj == "forward_distance" ? Objective::forward_distance
                      : obj == "turning"        ? Objective::turning
+                     : obj == "rotation"       ? Objective::rotation
                                                : Objective::displacement;
     task.direction = deg_to_rad(t->number_or("direction_deg", 0.0));
     std::set<int> joints_seen;

@@ -31,6 +31,7 @@ const char* objective_name(Objective o) {
   switch (o) {
     case Objective::forward_distance: return "forward_distance";
     case Objective::turning: return "turning";
+    case Objective::rotation: return "rotation";
     case Objective::displacement: return "displacement";
   }
   return "forward_distance";

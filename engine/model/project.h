@@ -110,7 +110,7 @@ struct GaitWave {
 };
 
 enum class TaskType { none, open_loop, point_navigation };
-enum class Objective { forward_distance, turning, displacement };
+enum class Objective { forward_distance, turning, rotation, displacement };
 
 struct Task {
   TaskType type = TaskType::none;

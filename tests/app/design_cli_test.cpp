@@ -1,0 +1,63 @@
+// `squama design` on projects/three_link_turning.toml: a short search writes a
+// run folder that renders, resumes, and rejects tasks it cannot optimize.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "engine/util/atomic_file.h"
+#include "test_paths.h"
+
+using squama::test::run_squama;
+namespace fs = std::filesystem;
+
+namespace {
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string turning() { return q(squama::test::project_path("three_link_turning.toml")); }
+}  // namespace
+
+TEST_CASE("design cli: a short search writes history, best design, project, trajectory and manifest") {
+  const fs::path out = squama::test::temp_dir("design_cli");
+  auto r = run_squama("design " + turning() + " --evaluations 8 --seed 2 --out " + q(out));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.output.find("ETA") != std::string::npos);
+  CHECK(r.output.find("best (evaluation") != std::string::npos);
+  for (const char* f : {"design_history.csv", "best_design.json", "project.toml", "trajectory.csv", "summary.json",
+                        "run.json", "checkpoint.json"})
+    CHECK(fs::exists(out / f));
+  const std::string history = squama::read_file(out / "design_history.csv");
+  CHECK(std::count(history.begin(), history.end(), '\n') == 1 + 8);
+  auto best = nlohmann::json::parse(squama::read_file(out / "best_design.json"));
+  CHECK(best["orientation_deg"].size() == 3);
+  CHECK(best["objective"] == "turning_neg_cos");
+  auto manifest = nlohmann::json::parse(squama::read_file(out / "run.json"));
+  CHECK(manifest["finished"] == true);
+  CHECK(manifest["control_steps"] == 8 * 20);
+
+  // The best design feeds the other commands, and the folder renders its history.
+  CHECK(run_squama("simulate " + turning() + " --design " + q(out / "best_design.json") + " --out " + q(out / "sim"))
+            .exit_code == 0);
+  auto v = run_squama("render " + q(out) + " --view history --out " + q(out / "history.png"));
+  INFO(v.output);
+  CHECK(v.exit_code == 0);
+
+  // Resuming with a larger budget continues the same search.
+  auto more = run_squama("design " + turning() + " --evaluations 12 --seed 2 --resume --out " + q(out));
+  INFO(more.output);
+  CHECK(more.exit_code == 0);
+  const std::string longer = squama::read_file(out / "design_history.csv");
+  CHECK(longer.rfind(history.substr(0, history.size() - 1), 0) == 0);  // the first 8 rows unchanged
+  CHECK(std::count(longer.begin(), longer.end(), '\n') == 1 + 12);
+}
+
+TEST_CASE("design cli: tasks and methods it cannot run are user errors") {
+  const fs::path out = squama::test::temp_dir("design_cli_errors");
+  auto nav = run_squama("design " + q(squama::test::project_path("three_link_nav.toml")) + " --out " + q(out));
+  CHECK(nav.exit_code == 2);
+  CHECK(nav.output.find("three_link_nav.toml: [task] type") != std::string::npos);
+  auto bad = run_squama("design " + turning() + " --method annealing --out " + q(out));
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.output.find("annealing") != std::string::npos);
+  CHECK_FALSE(fs::exists(out / "design_history.csv"));
+}
