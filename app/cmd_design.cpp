@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "engine/design/design_comparison.h"
 #include "engine/design/design_search.h"
 #include "engine/io/data_dir.h"
 #include "engine/io/design_file.h"
@@ -30,15 +31,103 @@ std::string degrees(const std::vector<double>& rad) {
   return s;
 }
 
+struct Options {
+  std::string project, design, out, scales_dir, method, compare;
+  int evaluations = 100, batch = 2, workers = 0, seeds = 3;
+  std::optional<std::uint64_t> seed;
+  bool resume = false;
+};
+
+struct Setup {
+  Project project;
+  ObjectiveFactory objective;
+  DesignSearchOptions search;
+  int workers = 1;
+};
+
+// One search into `dir`, and its best design as a runnable folder (project.toml
+// with the design applied, trajectory.csv, summary.json, run.json).
+DesignSearchResult search_into(const Setup& setup, const ScaleLibrary& scales, const std::string& method,
+                               std::uint64_t seed, const std::string& dir, const Options& o, const std::string& prefix) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Project& p = setup.project;
+  DesignSearchOptions s = setup.search;
+  s.method = method;
+  s.seed = seed;
+  s.batch = method == "nlopt" ? 1 : o.batch;
+  s.out_dir = dir;
+  s.progress = [prefix](const std::string& line) { std::fprintf(stderr, "%s%s\n", prefix.c_str(), line.c_str()); };
+  std::fprintf(stderr, "%sdesign %s: %s, seed %llu, %d evaluations (%s, %.0f s of gait each) in rounds of %d on %d workers\n",
+               prefix.c_str(), o.project.c_str(), method.c_str(), static_cast<unsigned long long>(seed), s.evaluations,
+               s.score_name.c_str(), p.sim.duration, s.batch, setup.workers);
+  const DesignSearchResult r = run_design_search(p, setup.objective, s);
+
+  const DesignRecord& best = r.history[static_cast<size_t>(r.best)];
+  Project best_project = p;
+  best_project.design.orientation = best.orientation;
+  SimModel model(best_project, scales);
+  Simulator sim(model);
+  const OpenLoopRun run = run_open_loop(sim, p.sim.duration, 0.05);
+  write_file_atomic(dir + "/trajectory.csv", trajectory_csv(best_project, run.samples));
+  nlohmann::json summary = summary_json(run.summary);
+  summary["project"] = o.project;
+  write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+  write_project(best_project, dir + "/project.toml");
+  const nlohmann::json manifest = {
+      {"command", "design"},
+      {"method", method},
+      {"squama_version", SQUAMA_VERSION},
+      {"project", o.project},
+      {"objective", s.score_name},
+      {"seed", seed},
+      {"evaluations", static_cast<int>(r.history.size())},
+      {"batch", s.batch},
+      {"workers", setup.workers},
+      {"control_steps", r.history.back().control_steps},
+      {"finished", r.finished},
+      {"best_heading_change_deg", run.summary.heading_change * 180.0 / kPi},
+      {"best_forward_distance_m", run.summary.forward_distance},
+      {"wall_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+  write_file_atomic(dir + "/run.json", manifest.dump(2) + "\n");
+  std::fprintf(stderr, "%sbest design in %.0f s: forward %.3f m, heading change %.1f deg\n", prefix.c_str(),
+               p.sim.duration, run.summary.forward_distance, run.summary.heading_change * 180.0 / kPi);
+  return r;
+}
+
+std::vector<std::string> split_methods(const std::string& list) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t end = std::min(list.find(',', start), list.size());
+    if (end > start) out.push_back(list.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
+
+void compare(const Setup& setup, const ScaleLibrary& scales, const Options& o) {
+  std::vector<ComparisonRun> runs;
+  const std::uint64_t first = o.seed.value_or(setup.project.optimizer.seed);
+  const std::vector<std::string> methods = split_methods(o.compare);
+  if (methods.empty()) throw UserError("--compare: give a comma-separated list of methods (e.g. trust_region,bo,random,nlopt)");
+  for (const std::string& m : methods)
+    for (int k = 0; k < o.seeds; ++k) {
+      const std::uint64_t seed = first + static_cast<std::uint64_t>(k);
+      const std::string dir = fmt::format("{}/{}/seed{}", o.out, m, seed);
+      runs.push_back({m, seed, search_into(setup, scales, m, seed, dir, o, fmt::format("[{} seed {}] ", m, seed))});
+    }
+  write_file_atomic(o.out + "/comparison.csv", comparison_csv(runs));
+  const std::string table = comparison_markdown(runs, setup.search.score_name);
+  write_file_atomic(o.out + "/comparison.md", table);
+  write_file_atomic(o.out + "/best_so_far.csv", best_so_far_csv(runs));
+  std::printf("%s", table.c_str());
+  std::printf("wrote %s/comparison.md, comparison.csv, best_so_far.csv and one run folder per method and seed\n",
+              o.out.c_str());
+}
+
 }  // namespace
 
 void add_design_command(CLI::App& app) {
-  struct Options {
-    std::string project, design, out, scales_dir, method;
-    int evaluations = 100, batch = 2, workers = 0;
-    std::optional<std::uint64_t> seed;
-    bool resume = false;
-  };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "design", "Optimize the scale orientations of an open-loop project (frozen control): trust-region BO and baselines");
@@ -47,7 +136,13 @@ void add_design_command(CLI::App& app) {
   cmd->add_option("--method", o->method,
                   "trust_region (TuRBO, periodic GP, Thompson sampling), bo (global GP-EI), random, nlopt "
                   "(derivative-free, [optimizer] nlopt_algorithm); default: [optimizer] method");
-  cmd->add_option("--evaluations", o->evaluations, "Designs to simulate, the project's own first")
+  cmd->add_option("--compare", o->compare,
+                  "Comma-separated methods to run on the same budget over --seeds seeds each: "
+                  "OUT/comparison.md, comparison.csv, best_so_far.csv, OUT/<method>/seed<k>/");
+  cmd->add_option("--seeds", o->seeds, "With --compare: seeds per method (--seed, --seed + 1, ...)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--evaluations", o->evaluations, "Designs to simulate per search, the project's own first")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--batch", o->batch, "Designs per round, simulated in parallel (results depend on it, not on --workers)")
@@ -59,62 +154,33 @@ void add_design_command(CLI::App& app) {
   cmd->add_flag("--resume", o->resume, "Continue from OUT/checkpoint.json (same method, seed and batch)");
   cmd->add_option("--scales", o->scales_dir, "Scale library directory");
   cmd->callback([o] {
-    const auto t0 = std::chrono::steady_clock::now();
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(o->scales_dir));
-    Project p = read_project(o->project, scales);
+    Setup setup;
+    setup.project = read_project(o->project, scales);
+    Project& p = setup.project;
     if (!o->design.empty()) apply_design_file(o->design, p);
-    ObjectiveFactory objective = open_loop_objective(p, scales);
-    DesignSearchOptions s;
-    s.method = o->method.empty() ? p.optimizer.method : o->method;
+    setup.objective = open_loop_objective(p, scales);
+    setup.workers = o->workers > 0 ? o->workers : p.optimizer.workers > 0 ? p.optimizer.workers : default_workers();
+    DesignSearchOptions& s = setup.search;
     s.evaluations = o->evaluations;
-    s.batch = s.method == "nlopt" ? 1 : o->batch;
-    const int workers = o->workers > 0 ? o->workers : p.optimizer.workers > 0 ? p.optimizer.workers : default_workers();
-    s.workers = workers;
-    s.seed = o->seed.value_or(p.optimizer.seed);
+    s.workers = setup.workers;
     s.settings = p.optimizer;
-    s.out_dir = o->out;
     s.resume = o->resume;
     s.score_name = objective_label(p);
     s.control_steps_per_evaluation = control_steps_per_evaluation(p);
-    s.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-    std::fprintf(stderr, "design %s: %s, %d evaluations (%s, %.0f s of gait each) in rounds of %d on %d workers\n",
-                 o->project.c_str(), s.method.c_str(), s.evaluations, s.score_name.c_str(), p.sim.duration, s.batch,
-                 workers);
-    const DesignSearchResult r = run_design_search(p, objective, s);
-
-    // The best design as a runnable project, with its trajectory.
+    if (!o->compare.empty()) {
+      if (!o->method.empty()) throw UserError("--method and --compare: give one of them");
+      compare(setup, scales, *o);
+      return;
+    }
+    const std::string method = o->method.empty() ? p.optimizer.method : o->method;
+    const DesignSearchResult r = search_into(setup, scales, method, o->seed.value_or(p.optimizer.seed), o->out, *o, "");
     const DesignRecord& start = r.history.front();
     const DesignRecord& best = r.history[static_cast<size_t>(r.best)];
-    Project best_project = p;
-    best_project.design.orientation = best.orientation;
-    SimModel model(best_project, scales);
-    Simulator sim(model);
-    const OpenLoopRun run = run_open_loop(sim, p.sim.duration, 0.05);
-    write_file_atomic(o->out + "/trajectory.csv", trajectory_csv(best_project, run.samples));
-    nlohmann::json summary = summary_json(run.summary);
-    summary["project"] = o->project;
-    write_file_atomic(o->out + "/summary.json", summary.dump(2) + "\n");
-    write_project(best_project, o->out + "/project.toml");
-    nlohmann::json manifest = {{"command", "design"},
-                               {"method", s.method},
-                               {"squama_version", SQUAMA_VERSION},
-                               {"project", o->project},
-                               {"objective", s.score_name},
-                               {"seed", s.seed},
-                               {"evaluations", static_cast<int>(r.history.size())},
-                               {"batch", s.batch},
-                               {"workers", workers},
-                               {"control_steps", r.history.back().control_steps},
-                               {"finished", r.finished},
-                               {"wall_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
-    write_file_atomic(o->out + "/run.json", manifest.dump(2) + "\n");
-
     std::printf("%-22s %-34s %s\n", "", "orientation (deg)", s.score_name.c_str());
     std::printf("%-22s %-34s %.6g\n", "project's design", degrees(start.orientation).c_str(), start.score);
     std::printf("%-22s %-34s %.6g\n", fmt::format("best (evaluation {})", best.evaluation).c_str(),
                 degrees(best.orientation).c_str(), best.score);
-    std::printf("best design in %.0f s: forward %.3f m, heading change %.1f deg\n", p.sim.duration,
-                run.summary.forward_distance, run.summary.heading_change * 180.0 / kPi);
     std::printf("wrote %s/design_history.csv, best_design.json, project.toml, trajectory.csv, summary.json, run.json%s\n",
                 o->out.c_str(), r.finished ? "" : " (stopped early: --resume continues)");
   });

@@ -69,8 +69,9 @@ class TrustRegionMethod final : public DesignMethod {
     const Eigen::MatrixXd C = region_candidates(data_.X[static_cast<size_t>(best)], sides, settings_.candidates, rng);
     std::vector<DesignVector> out;
     std::vector<bool> taken(static_cast<size_t>(C.rows()), false);
+    const Eigen::MatrixXd F = gp.samples(C, count, rng);
     for (int q = 0; q < count; ++q) {
-      const Eigen::VectorXd f = gp.sample(C, rng);
+      const Eigen::VectorXd f = F.col(q);
       Eigen::Index pick = -1;
       for (Eigen::Index c = 0; c < C.rows(); ++c)
         if (!taken[static_cast<size_t>(c)] && (pick < 0 || f[c] > f[pick])) pick = c;

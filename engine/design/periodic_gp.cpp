@@ -170,13 +170,14 @@ void PeriodicGp::predict(const Eigen::MatrixXd& Xs, Eigen::VectorXd& mean, Eigen
   }
 }
 
-Eigen::VectorXd PeriodicGp::sample(const Eigen::MatrixXd& Xs, Rng& rng) const {
+Eigen::MatrixXd PeriodicGp::samples(const Eigen::MatrixXd& Xs, int count, Rng& rng) const {
   const Eigen::MatrixXd Ks = periodic_kernel(X_, Xs, hyper_);
   const Eigen::MatrixXd V = llt_.matrixL().solve(Ks);
   Eigen::MatrixXd C = periodic_kernel(Xs, Xs, hyper_) - V.transpose() * V;
   const Eigen::Index m = Xs.rows();
-  Eigen::VectorXd z(m);
-  for (Eigen::Index i = 0; i < m; ++i) z[i] = rng.normal();
+  Eigen::MatrixXd Z(m, count);
+  for (int j = 0; j < count; ++j)
+    for (Eigen::Index i = 0; i < m; ++i) Z(i, j) = rng.normal();
   double jitter = 1e-8 * std::exp(hyper_.log_signal);
   Eigen::LLT<Eigen::MatrixXd> llt;
   for (int attempt = 0; attempt < 10; ++attempt, jitter *= 10.0) {
@@ -186,8 +187,8 @@ Eigen::VectorXd PeriodicGp::sample(const Eigen::MatrixXd& Xs, Rng& rng) const {
     if (llt.info() == Eigen::Success) break;
   }
   SQUAMA_ASSERT(llt.info() == Eigen::Success, "GP posterior covariance not positive definite");
-  const Eigen::VectorXd f = Ks.transpose() * alpha_ + llt.matrixL() * z;
-  return f.array() * y_scale_ + y_mean_;
+  const Eigen::MatrixXd F = (llt.matrixL() * Z).colwise() + Ks.transpose() * alpha_;
+  return (F.array() * y_scale_ + y_mean_).matrix();
 }
 
 }  // namespace squama

@@ -50,7 +50,9 @@ class PeriodicGp {
   // Posterior mean and variance (of the latent function, in score units) at the rows of Xs.
   void predict(const Eigen::MatrixXd& Xs, Eigen::VectorXd& mean, Eigen::VectorXd* variance = nullptr) const;
   // One joint posterior sample at the rows of Xs (score units).
-  Eigen::VectorXd sample(const Eigen::MatrixXd& Xs, Rng& rng) const;
+  Eigen::VectorXd sample(const Eigen::MatrixXd& Xs, Rng& rng) const { return samples(Xs, 1, rng).col(0); }
+  // `count` independent joint samples (one per column), sharing one factorization.
+  Eigen::MatrixXd samples(const Eigen::MatrixXd& Xs, int count, Rng& rng) const;
 
  private:
   void condition();

@@ -91,7 +91,10 @@ Scene curves_scene(const CsvTable& t, int xc, const std::vector<int>& ycs, const
   }
   s.labels.push_back({{0.5 * kPlotWidth, -0.14}, t.columns[xc], palette::ink, Align::center, 13.0f});
   s.labels.push_back({{0.5 * kPlotWidth, kPlotHeight + 0.07}, s.title, palette::ink, Align::center, 14.0f});
-  s.extent = {{-0.22, -0.2}, {kPlotWidth + (ycs.size() > 1 ? 0.45 : 0.08), kPlotHeight + 0.12}};
+  size_t longest = 0;  // legend labels, about 0.025 chart units per character at common sizes
+  for (int c : ycs) longest = std::max(longest, t.columns[c].size());
+  const double legend = ycs.size() > 1 ? std::max(0.45, 0.13 + 0.025 * static_cast<double>(longest)) : 0.08;
+  s.extent = {{-0.22, -0.2}, {kPlotWidth + legend, kPlotHeight + 0.12}};
   return s;
 }
 

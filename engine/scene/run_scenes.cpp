@@ -24,6 +24,12 @@ Vec2 run_curves_offset(int index, int count) {
 }
 
 Scene run_curves_scene(const CsvTable& t, const std::string& title) {
+  // A method comparison (best_so_far.csv): every <method>_mean on one chart.
+  std::vector<int> means;
+  for (int c = 0; c < static_cast<int>(t.columns.size()); ++c)
+    if (c > 0 && t.numeric[c] && t.columns[c].size() > 5 && t.columns[c].ends_with("_mean")) means.push_back(c);
+  if (!means.empty())
+    return curves_scene(t, 0, means, (title.empty() ? t.file : title) + ": mean best score so far");
   const std::vector<int> columns = numeric_columns_except(t, 0);
   if (columns.empty()) return curves_scene(t, 0, columns, title);  // throws, naming the file
   Scene out;

@@ -14,7 +14,9 @@ namespace squama::scene {
 // Every numeric column against the first, one chart each (small multiples,
 // each on its own y axis: a run's columns have unrelated scales), in a grid
 // two charts wide when there are more than two; chart i in series colour i.
-// UserError when there is no numeric column.
+// UserError when there is no numeric column. A method comparison's
+// best_so_far.csv (columns <method>_mean, _min, _max) is one chart instead:
+// each method's mean best-so-far score over evaluations.
 Scene run_curves_scene(const CsvTable& curves, const std::string& title = "");
 // Where chart `index` of `count` sits in run_curves_scene (chart units).
 Vec2 run_curves_offset(int index, int count);

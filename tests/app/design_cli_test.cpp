@@ -61,3 +61,24 @@ TEST_CASE("design cli: tasks and methods it cannot run are user errors") {
   CHECK(bad.output.find("annealing") != std::string::npos);
   CHECK_FALSE(fs::exists(out / "design_history.csv"));
 }
+
+TEST_CASE("design cli: --compare runs every method over seeds and writes the comparison") {
+  const fs::path out = squama::test::temp_dir("design_cli_compare");
+  const std::string spin = q(squama::test::project_path("three_link_spin.toml"));
+  auto r = run_squama("design " + spin + " --compare trust_region,random --seeds 2 --evaluations 6 --out " + q(out));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.output.find("| trust_region | 2 |") != std::string::npos);
+  CHECK(r.output.find("| random | 2 |") != std::string::npos);
+  for (const char* f : {"comparison.md", "comparison.csv", "best_so_far.csv", "trust_region/seed1/design_history.csv",
+                        "trust_region/seed2/best_design.json", "random/seed2/project.toml"})
+    CHECK(fs::exists(out / f));
+  const std::string csv = squama::read_file(out / "comparison.csv");
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 1 + 4);
+  // Every run starts from the project's design: evaluation 1 of each curve is the same score.
+  const std::string curves = squama::read_file(out / "best_so_far.csv");
+  CHECK(curves.find("\n1,") != std::string::npos);
+  auto v = run_squama("render " + q(out / "trust_region" / "seed1") + " --view simulation --time 2 --out " +
+                      q(out / "best.png"));
+  CHECK(v.exit_code == 0);
+}

@@ -54,6 +54,7 @@ DesignSearchOptions options(const std::string& method, int evaluations, const st
   o.seed = 7;
   o.out_dir = (test::temp_dir(dir)).string();
   o.control_steps_per_evaluation = 20;
+  o.settings.trust_region.candidates = 256;  // TuRBO's 100 per dimension, rounded: keeps the suite fast
   return o;
 }
 
