@@ -19,5 +19,6 @@ void add_gui_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_design_command(CLI::App& app);
+void add_codesign_command(CLI::App& app);
 
 }  // namespace squama::app

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   squama::app::add_train_command(app);
   squama::app::add_eval_command(app);
   squama::app::add_design_command(app);
+  squama::app::add_codesign_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

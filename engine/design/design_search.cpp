@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "engine/design/design_method.h"
+#include "engine/design/free_links.h"
 #include "engine/design/trust_region.h"
 #include "engine/io/json_file.h"
 #include "engine/util/angles.h"
@@ -36,9 +37,7 @@ struct Cached {
 class Search {
  public:
   Search(const Project& p, const ObjectiveFactory& make, const DesignSearchOptions& o)
-      : p_(p), make_(make), o_(o), method_name_(canonical(o.method)) {
-    for (size_t i = 0; i < p.links.size(); ++i)
-      if (i >= p.design.frozen.size() || !p.design.frozen[i]) free_.push_back(static_cast<int>(i));
+      : p_(p), make_(make), o_(o), method_name_(canonical(o.method)), free_(p) {
     if (free_.empty()) throw UserError(p.source_file + ": [design] frozen: every link is frozen; nothing to optimize");
     if (o.evaluations < 1) throw UserError("evaluations: must be at least 1");
     checkpoint_file_ = fs::path(o.out_dir) / "checkpoint.json";
@@ -67,16 +66,8 @@ class Search {
     return total >= o_.evaluations || (o_.stop_after > 0 && total - resumed_ >= o_.stop_after);
   }
 
-  std::vector<double> embed(const DesignVector& x) const {
-    std::vector<double> full = p_.design.orientation;
-    for (size_t k = 0; k < free_.size(); ++k) full[static_cast<size_t>(free_[k])] = wrap_angle(x[k]);
-    return full;
-  }
-  DesignVector free_part(const std::vector<double>& full) const {
-    DesignVector x;
-    for (int i : free_) x.push_back(wrap_angle(full[static_cast<size_t>(i)]));
-    return x;
-  }
+  std::vector<double> embed(const DesignVector& x) const { return free_.embed(x); }
+  DesignVector free_part(const std::vector<double>& full) const { return free_.free_part(full); }
 
   // Scores designs (from the checkpoint when replaying), in parallel.
   std::vector<std::optional<double>> evaluate(const std::vector<std::vector<double>>& designs,
@@ -153,7 +144,7 @@ class Search {
   }
 
   void run_method() {
-    std::unique_ptr<DesignMethod> method = make_design_method(method_name_, static_cast<int>(free_.size()), o_.settings);
+    std::unique_ptr<DesignMethod> method = make_design_method(method_name_, free_.size(), o_.settings);
     Rng rng(o_.seed, 0x5EED);
     std::vector<double> walls;
     {  // evaluation 0: the project's own design
@@ -333,7 +324,7 @@ class Search {
   const ObjectiveFactory& make_;
   const DesignSearchOptions& o_;
   std::string method_name_;
-  std::vector<int> free_;
+  FreeLinks free_;
   fs::path checkpoint_file_;
   std::vector<Cached> cache_;
   int resumed_ = 0;

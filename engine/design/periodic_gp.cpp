@@ -36,6 +36,19 @@ Eigen::MatrixXd half_sines(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, i
   return r;
 }
 
+// Cholesky of M + jitter I, the jitter growing tenfold until it succeeds.
+Eigen::LLT<Eigen::MatrixXd> factor_with_jitter(const Eigen::MatrixXd& M, double jitter) {
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  for (int attempt = 0; attempt < 10; ++attempt, jitter *= 10.0) {
+    Eigen::MatrixXd Mj = M;
+    Mj.diagonal().array() += jitter;
+    llt.compute(Mj);
+    if (llt.info() == Eigen::Success) return llt;
+  }
+  SQUAMA_ASSERT(false, "GP covariance not positive definite");
+  return llt;
+}
+
 }  // namespace
 
 Eigen::MatrixXd periodic_kernel(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const GpHyper& h) {
@@ -141,15 +154,7 @@ PeriodicGp::PeriodicGp(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Rng& 
 }
 
 void PeriodicGp::condition() {
-  Eigen::MatrixXd K = periodic_kernel(X_, X_, hyper_);
-  double jitter = std::exp(hyper_.log_noise);
-  for (int attempt = 0; attempt < 8; ++attempt, jitter *= 10.0) {
-    Eigen::MatrixXd Kn = K;
-    Kn.diagonal().array() += jitter;
-    llt_.compute(Kn);
-    if (llt_.info() == Eigen::Success) break;
-  }
-  SQUAMA_ASSERT(llt_.info() == Eigen::Success, "GP kernel matrix not positive definite");
+  llt_ = factor_with_jitter(periodic_kernel(X_, X_, hyper_), std::exp(hyper_.log_noise));
   alpha_ = llt_.solve(y_);
 }
 
@@ -173,20 +178,12 @@ void PeriodicGp::predict(const Eigen::MatrixXd& Xs, Eigen::VectorXd& mean, Eigen
 Eigen::MatrixXd PeriodicGp::samples(const Eigen::MatrixXd& Xs, int count, Rng& rng) const {
   const Eigen::MatrixXd Ks = periodic_kernel(X_, Xs, hyper_);
   const Eigen::MatrixXd V = llt_.matrixL().solve(Ks);
-  Eigen::MatrixXd C = periodic_kernel(Xs, Xs, hyper_) - V.transpose() * V;
+  const Eigen::MatrixXd C = periodic_kernel(Xs, Xs, hyper_) - V.transpose() * V;
   const Eigen::Index m = Xs.rows();
   Eigen::MatrixXd Z(m, count);
   for (int j = 0; j < count; ++j)
     for (Eigen::Index i = 0; i < m; ++i) Z(i, j) = rng.normal();
-  double jitter = 1e-8 * std::exp(hyper_.log_signal);
-  Eigen::LLT<Eigen::MatrixXd> llt;
-  for (int attempt = 0; attempt < 10; ++attempt, jitter *= 10.0) {
-    Eigen::MatrixXd Cj = C;
-    Cj.diagonal().array() += jitter;
-    llt.compute(Cj);
-    if (llt.info() == Eigen::Success) break;
-  }
-  SQUAMA_ASSERT(llt.info() == Eigen::Success, "GP posterior covariance not positive definite");
+  const Eigen::LLT<Eigen::MatrixXd> llt = factor_with_jitter(C, 1e-8 * std::exp(hyper_.log_signal));
   const Eigen::MatrixXd F = (llt.matrixL() * Z).colwise() + Ks.transpose() * alpha_;
   return (F.array() * y_scale_ + y_mean_).matrix();
 }

@@ -18,9 +18,11 @@ ActionScaling NavigationProblem::action_scaling() const {
   return joint_limit_scaling(lo, hi);
 }
 
-std::unique_ptr<Environment> NavigationProblem::make_env() const {
+std::unique_ptr<Environment> NavigationProblem::make_env() const { return make_env(project.design.orientation); }
+
+std::unique_ptr<Environment> NavigationProblem::make_env(const std::vector<double>& orientation) const {
   auto own = std::make_shared<const SimModel>(project, scales);
-  return std::make_unique<PointNavigation>(*own, project.design.orientation, own);
+  return std::make_unique<PointNavigation>(*own, orientation, own);
 }
 
 nlohmann::json NavigationProblem::observation_layout() const {

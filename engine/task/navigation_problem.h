@@ -25,6 +25,8 @@ struct NavigationProblem {
   ScaleLibrary scales;
 
   std::unique_ptr<Environment> make_env() const;
+  // An environment of the same robot with another design (radians per link).
+  std::unique_ptr<Environment> make_env(const std::vector<double>& orientation) const;
   ActionScaling action_scaling() const;       // to the joint limits
   nlohmann::json observation_layout() const;  // deploy/bundle_manifest.h
 };

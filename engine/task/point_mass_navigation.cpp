@@ -34,7 +34,7 @@ void PointMassNavigation::observe(double* obs) const {
 }
 
 StepResult PointMassNavigation::step(const double* action, Rng& rng) {
-  const Vec2 force{std::clamp(action[0], -1.0, 1.0), std::clamp(action[1], -1.0, 1.0)};
+  const Vec2 force = gain_ * Vec2{std::clamp(action[0], -1.0, 1.0), std::clamp(action[1], -1.0, 1.0)};
   const double h = control_period() / kSubsteps;
   for (int i = 0; i < kSubsteps; ++i) {  // semi-implicit Euler
     vel_ = vel_ + h * (force - kDrag * vel_);

@@ -4,7 +4,9 @@
 // (arrival radius 0.1 m), 10 s episodes. Same reward shape as
 // PointNavigation (progress per unit distance plus a bonus of 1 per arrival).
 // Observation: goal - position (2), velocity (2).
-// It tests that PPO learns, in seconds instead of hours.
+// It tests that PPO learns, in seconds instead of hours. `force_gain` scales
+// the force (a stand-in for how well a design converts actuation into motion,
+// for the co-design tests).
 #pragma once
 
 #include "engine/task/environment.h"
@@ -14,6 +16,7 @@ namespace squama {
 
 class PointMassNavigation final : public Environment {
  public:
+  explicit PointMassNavigation(double force_gain = 1.0) : gain_(force_gain) {}
   int observation_size() const override { return 4; }
   int action_size() const override { return 2; }
   double control_period() const override { return 0.1; }
@@ -25,6 +28,7 @@ class PointMassNavigation final : public Environment {
 
  private:
   void new_goal(Rng& rng);
+  double gain_ = 1.0;
   Vec2 pos_, vel_, goal_;
   double t_ = 0, goal_start_ = 0, distance_ = 0;
   int steps_ = 0;

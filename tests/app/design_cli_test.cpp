@@ -82,3 +82,28 @@ TEST_CASE("design cli: --compare runs every method over seeds and writes the com
                       q(out / "best.png"));
   CHECK(v.exit_code == 0);
 }
+
+TEST_CASE("codesign cli: two rounds write a run folder with the best design and its policy") {
+  const fs::path out = squama::test::temp_dir("codesign_cli");
+  const std::string nav = q(squama::test::project_path("three_link_nav.toml"));
+  auto r = run_squama("codesign " + nav + " --designs 2 --ppo-iterations 1 --eval-episodes 1 --seed 3 --out " + q(out));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.output.find("design 2/2") != std::string::npos);
+  for (const char* f : {"design_history.csv", "best_design.json", "policy.json", "best_policy.json", "checkpoint.json",
+                        "project.toml", "run.json", "eval.json"})
+    CHECK(fs::exists(out / f));
+  const std::string history = squama::read_file(out / "design_history.csv");
+  CHECK(history.rfind("iteration,head_deg,mid_deg,tail_deg,score,best_score,tr_length,success_rate", 0) == 0);
+  CHECK(std::count(history.begin(), history.end(), '\n') == 3);
+  auto manifest = nlohmann::json::parse(squama::read_file(out / "run.json"));
+  CHECK(manifest["control_steps"] == 2 * 2048);
+  // The folder deploys and renders with its best design's policy.
+  CHECK(run_squama("deploy " + q(out / "project.toml") + " --policy " + q(out / "best_policy.json") + " --out " +
+                   q(out / "bundle"))
+            .exit_code == 0);
+  CHECK(run_squama("render " + q(out) + " --view history --out " + q(out / "history.png")).exit_code == 0);
+  auto open_loop = run_squama("codesign " + turning() + " --designs 2 --out " + q(out / "x"));
+  CHECK(open_loop.exit_code == 2);
+  CHECK(open_loop.output.find("point_navigation") != std::string::npos);
+}

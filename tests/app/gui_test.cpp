@@ -62,7 +62,15 @@ TEST_CASE("gui: the GLFW window opens, draws and closes under xvfb-run") {
   }
   fs::path dir = test::temp_dir("gui_window");
   fs::path shot = dir / "window.png";
-  std::string cmd = "xvfb-run -a -s '-screen 0 1280x800x24' '" + test::squama_binary().string() +
+  // Under ASan, Mesa's GLX driver is dlclose'd before LeakSanitizer runs, so
+  // its allocations (2 x 56 bytes) show as "<unknown module>" and cannot be
+  // suppressed by name (tests/lsan.supp); leak checking stays on for all of
+  // squama's own drawing code through the offscreen GUI tests.
+  std::string env;
+#if defined(__SANITIZE_ADDRESS__)
+  env = "LSAN_OPTIONS=\"$LSAN_OPTIONS:detect_leaks=0\" ";
+#endif
+  std::string cmd = env + "xvfb-run -a -s '-screen 0 1280x800x24' '" + test::squama_binary().string() +
                     "' gui '" + kProject + "' --width 1200 --height 700 --frames 3 --screenshot '" +
                     shot.string() + "' >'" + (dir / "log.txt").string() + "' 2>&1";
   int status = std::system(cmd.c_str());

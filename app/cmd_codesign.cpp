@@ -1,0 +1,116 @@
+// `squama codesign PROJECT [--method M] [--designs N] --out DIR [--resume]`:
+// trust-region co-design of scale orientations and a warm-started PPO
+// controller on a point-navigation project (paper Alg. 2).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "engine/design/codesign.h"
+#include "engine/io/data_dir.h"
+#include "engine/io/project_writer.h"
+#include "engine/learn/evaluate.h"
+#include "engine/rollout/rollout.h"
+#include "engine/task/navigation_problem.h"
+#include "engine/util/angles.h"
+#include "engine/util/atomic_file.h"
+
+namespace squama::app {
+
+void add_codesign_command(CLI::App& app) {
+  struct Options {
+    std::string project, design, out, scales_dir, method;
+    std::optional<int> designs, iterations, eval_episodes, workers;
+    int warmup = 0;
+    std::optional<std::uint64_t> seed;
+    bool resume = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "codesign", "Co-design scale orientations and a warm-started PPO controller (point navigation, paper Alg. 2)");
+  cmd->add_option("project", o->project, "Project TOML file ([task] type = \"point_navigation\")")->required();
+  cmd->add_option("--design", o->design, "Start design {\"orientation_deg\": [...]} (default: the project's)");
+  cmd->add_option("--method", o->method,
+                  "trust_region, bo, random (designs proposed per round) or fixed (the start design: fixed design + "
+                  "RL on the same budget); default: [optimizer] method");
+  cmd->add_option("--designs", o->designs, "Design rounds, the start design first (default 40)");
+  cmd->add_option("--ppo-iterations", o->iterations,
+                  "PPO iterations (2048 control steps each) per design (default: [optimizer] ppo_iterations_per_design)");
+  cmd->add_option("--warmup-iterations", o->warmup, "Extra PPO iterations on the start design before the search")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--eval-episodes", o->eval_episodes, "Episodes scoring each design (default: [optimizer] eval_episodes)");
+  cmd->add_option("--seed", o->seed, "Random seed (default: [optimizer] seed)");
+  cmd->add_option("--workers", o->workers, "Rollout threads (default: [optimizer] workers, 0 = cores)");
+  cmd->add_option("--out", o->out, "Output directory")->required();
+  cmd->add_flag("--resume", o->resume, "Continue from OUT/checkpoint.json (same options)");
+  cmd->add_option("--scales", o->scales_dir, "Scale library directory");
+  cmd->callback([o] {
+    const auto t0 = std::chrono::steady_clock::now();
+    ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(o->scales_dir));
+    NavigationProblem nav = load_navigation_problem(o->project, o->design, scales);
+    const Project& p = nav.project;
+    CodesignOptions c;
+    c.method = o->method.empty() ? p.optimizer.method : o->method;
+    c.designs = o->designs.value_or(40);
+    c.ppo_iterations_per_design = o->iterations.value_or(p.optimizer.ppo_iterations_per_design);
+    c.eval_episodes = o->eval_episodes.value_or(p.optimizer.eval_episodes);
+    c.warmup_iterations = o->warmup;
+    const int w = o->workers.value_or(p.optimizer.workers);
+    c.workers = w > 0 ? w : default_workers();
+    c.ppo.seed = o->seed.value_or(p.optimizer.seed);
+    c.settings = p.optimizer;
+    c.out_dir = o->out;
+    c.resume = o->resume;
+    c.action = nav.action_scaling();
+    c.observation_layout = nav.observation_layout();
+    c.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+    std::fprintf(stderr, "codesign %s: %s, %d designs x %d PPO iterations + %d warm-up (%lld control steps) on %d workers\n",
+                 o->project.c_str(), c.method.c_str(), c.designs, c.ppo_iterations_per_design, c.warmup_iterations,
+                 (static_cast<long long>(c.designs) * c.ppo_iterations_per_design + c.warmup_iterations) * c.ppo.batch(),
+                 c.workers);
+    const CodesignResult r =
+        run_codesign(p, [&nav](const std::vector<double>& d) { return nav.make_env(d); }, c);
+
+    const CodesignRecord& start = r.history.front();
+    const CodesignRecord& best = r.history[static_cast<size_t>(r.best)];
+    Project best_project = p;
+    best_project.design.orientation = best.orientation;
+    write_project(best_project, o->out + "/project.toml");
+    nlohmann::json manifest = {{"command", "codesign"},
+                               {"method", c.method},
+                               {"squama_version", SQUAMA_VERSION},
+                               {"project", o->project},
+                               {"seed", c.ppo.seed},
+                               {"designs", static_cast<int>(r.history.size())},
+                               {"ppo_iterations_per_design", c.ppo_iterations_per_design},
+                               {"warmup_iterations", c.warmup_iterations},
+                               {"control_steps", r.history.back().control_steps},
+                               {"workers", c.workers},
+                               {"finished", r.finished}};
+    if (r.finished) {
+      // The best design with the controller saved right after its round, on 16 fresh episodes.
+      const Policy policy = load_policy(o->out + "/best_policy.json");
+      std::unique_ptr<Environment> env = nav.make_env(best.orientation);
+      const Evaluation e = evaluate(*env, deterministic_policy(policy), 16, c.ppo.seed + 2'000'003);
+      nlohmann::json ej = nav_summary_json(e.summary);
+      ej["policy"] = "best_policy.json (deterministic)";
+      ej["orientation_deg"] = nlohmann::json::array();
+      for (double d : best.orientation) ej["orientation_deg"].push_back(d * 180.0 / kPi);
+      write_file_atomic(o->out + "/eval.json", ej.dump(2) + "\n");
+      std::printf("best design (round %d): %s deg; 16-episode eval: success %.3f, speed %.4f m/s, net speed %.4f m/s\n",
+                  best.round, ej["orientation_deg"].dump().c_str(), e.summary.success_rate, e.summary.speed,
+                  e.summary.net_speed);
+    }
+    manifest["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_file_atomic(o->out + "/run.json", manifest.dump(2) + "\n");
+    std::printf("start design: eval return %.3f, net speed %.4f m/s; best (round %d): return %.3f, net speed %.4f m/s\n",
+                start.score, start.eval.net_speed, best.round, best.score, best.eval.net_speed);
+    std::printf("wrote %s/design_history.csv, best_design.json, policy.json, best_policy.json, project.toml, run.json%s\n",
+                o->out.c_str(), r.finished ? ", eval.json" : " (stopped early: --resume continues)");
+  });
+}
+
+}  // namespace squama::app

@@ -1,0 +1,83 @@
+// Trust-region co-design (paper Alg. 2, DESIGN.md "Co-design"): one PPO
+// controller carried from design to design. Each round the design method
+// proposes scale orientations (round 0: the project's own), the controller
+// is fine-tuned on them for ppo_iterations_per_design PPO iterations (warm
+// start: weights, normalizers and Adam state continue), and the pair is
+// scored by the deterministic policy on fixed evaluation seeds; the score
+// goes back to the method. Baselines on the same budget of control steps:
+// "bo" and "random" propose designs the same way, and "fixed" keeps the
+// project's design (fixed design + RL).
+//
+// Score = the mean evaluation return (progress toward the targets in body
+// lengths plus the arrival bonuses, per episode): dense from the first round,
+// when a barely trained controller reaches no target and every speed is 0.
+// The paper's Fig. 6 speed over completed targets, the success rate and the
+// net speed are recorded beside it. Round 0 trains warmup_iterations more.
+//
+// After each round DIR/design_history.csv, best_design.json, policy.json
+// (the controller now), best_policy.json (the controller right after the best
+// design's round) and checkpoint.json are written atomically, checkpoint last.
+// A killed run resumes from it: the method replays the recorded rounds
+// (deterministic given its Rng and the scores) and the controller continues
+// from the checkpoint, identical to an uninterrupted run.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/learn/policy_json.h"
+#include "engine/learn/ppo_config.h"
+#include "engine/learn/ppo_update.h"
+#include "engine/model/project.h"
+#include "engine/task/environment.h"
+#include "engine/task/nav_summary.h"
+
+namespace squama {
+
+struct CodesignOptions {
+  std::string method = "trust_region";  // trust_region | bo | random | fixed (and the *_rl spellings)
+  int designs = 40;                     // rounds, the project's design first
+  int ppo_iterations_per_design = 2;
+  int warmup_iterations = 0;  // extra PPO iterations on the start design (round 0)
+  int eval_episodes = 4;
+  int workers = 1;
+  PpoConfig ppo;  // seed, batch; total_steps is set to designs x iterations x batch
+  OptimizerSettings settings;
+  std::string out_dir;
+  bool resume = false;
+  ActionScaling action;  // written into the policy files
+  nlohmann::json observation_layout = nlohmann::json::array();
+  std::function<void(const std::string&)> progress;  // one line per round
+  int stop_after = 0;  // > 0: stop after this many rounds of this call (tests)
+};
+
+struct CodesignRecord {
+  int round = 0;
+  std::vector<double> orientation;  // rad, every link
+  double score = 0.0;               // mean evaluation return
+  NavSummary eval;
+  double best_score = 0.0;
+  double region_length = 0.0;       // NaN without a trust region
+  long long control_steps = 0;      // cumulative, training
+  double wall_seconds = 0.0;        // cumulative
+};
+
+struct CodesignResult {
+  std::vector<CodesignRecord> history;
+  int best = 0;
+  bool finished = false;
+};
+
+using DesignEnvFactory = std::function<std::unique_ptr<Environment>(const std::vector<double>& orientation)>;
+
+CodesignResult run_codesign(const Project& project, const DesignEnvFactory& make_env, const CodesignOptions& options);
+
+// design_history.csv of a co-design run: iteration, <link>_deg..., score,
+// best_score, tr_length, success_rate, speed_m_s, targets_reached,
+// control_steps, wall_seconds.
+std::string codesign_history_csv(const Project& project, const std::vector<CodesignRecord>& history);
+
+}  // namespace squama

@@ -1,0 +1,38 @@
+// The links a design search may change (not [design] frozen): full designs
+// (one orientation per link) to and from the searched coordinates, wrapped
+// to [0, 2 pi).
+#pragma once
+
+#include <vector>
+
+#include "engine/design/trust_region.h"
+#include "engine/model/project.h"
+
+namespace squama {
+
+class FreeLinks {
+ public:
+  explicit FreeLinks(const Project& p) : start_(p.design.orientation) {
+    for (size_t i = 0; i < p.links.size(); ++i)
+      if (i >= p.design.frozen.size() || !p.design.frozen[i]) index_.push_back(static_cast<int>(i));
+  }
+  int size() const { return static_cast<int>(index_.size()); }
+  bool empty() const { return index_.empty(); }
+  // The project's design with the free links set from x.
+  std::vector<double> embed(const std::vector<double>& x) const {
+    std::vector<double> full = start_;
+    for (size_t k = 0; k < index_.size(); ++k) full[static_cast<size_t>(index_[k])] = wrap_angle(x[k]);
+    return full;
+  }
+  std::vector<double> free_part(const std::vector<double>& full) const {
+    std::vector<double> x;
+    for (int i : index_) x.push_back(wrap_angle(full[static_cast<size_t>(i)]));
+    return x;
+  }
+
+ private:
+  std::vector<double> start_;
+  std::vector<int> index_;
+};
+
+}  // namespace squama
