@@ -92,11 +92,11 @@ void add_codesign_command(CLI::App& app) {
                                {"finished", r.finished}};
     if (r.finished) {
       // The best design with the controller saved right after its round, on 16 fresh episodes.
-      const Policy policy = load_policy(o->out + "/best_policy.json");
+      const Policy policy = load_policy(o->out + "/policy.json");
       std::unique_ptr<Environment> env = nav.make_env(best.orientation);
       const Evaluation e = evaluate(*env, deterministic_policy(policy), 16, c.ppo.seed + 2'000'003);
       nlohmann::json ej = nav_summary_json(e.summary);
-      ej["policy"] = "best_policy.json (deterministic)";
+      ej["policy"] = "policy.json (deterministic)";
       ej["orientation_deg"] = nlohmann::json::array();
       for (double d : best.orientation) ej["orientation_deg"].push_back(d * 180.0 / kPi);
       write_file_atomic(o->out + "/eval.json", ej.dump(2) + "\n");
@@ -108,7 +108,7 @@ void add_codesign_command(CLI::App& app) {
     write_file_atomic(o->out + "/run.json", manifest.dump(2) + "\n");
     std::printf("start design: eval return %.3f, net speed %.4f m/s; best (round %d): return %.3f, net speed %.4f m/s\n",
                 start.score, start.eval.net_speed, best.round, best.score, best.eval.net_speed);
-    std::printf("wrote %s/design_history.csv, best_design.json, policy.json, best_policy.json, project.toml, run.json%s\n",
+    std::printf("wrote %s/design_history.csv, best_design.json, policy.json (best design's), final_policy.json, project.toml, run.json%s\n",
                 o->out.c_str(), r.finished ? ", eval.json" : " (stopped early: --resume continues)");
   });
 }

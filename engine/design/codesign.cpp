@@ -51,7 +51,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
   auto embed = [&](const DesignVector& x) { return free.embed(x); };
   auto free_part = [&](const std::vector<double>& full) { return free.free_part(full); };
   std::unique_ptr<DesignMethod> method;
-  if (method_name != "fixed") method = make_design_method(method_name, free.size(), o.settings);
+  if (method_name != "fixed") method = make_design_method(method_name, free.size(), o.settings, /*local=*/true);
 
   PpoConfig cfg = o.ppo;
   cfg.total_steps =
@@ -110,7 +110,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
   Rng rng(cfg.seed, 0x5EED);
   PpoScratch scratch;
   double wall = cached.empty() ? 0.0 : cached.back().wall_seconds;
-  int best = -1, done_here = 0;
+  int best = -1, done_here = 0, iterations_here = 0;
   const auto t_start = std::chrono::steady_clock::now();
 
   auto write_policy = [&](const fs::path& file) {
@@ -124,7 +124,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
                          {"method", method_name},                 {"seed", cfg.seed},
                          {"eval", nav_summary_json(b.eval)}};
     write_file_atomic(dir / "best_design.json", bj.dump(2) + "\n");
-    write_policy(dir / "policy.json");
+    write_policy(dir / "final_policy.json");
     nlohmann::json ck = {{"format", kFormat},
                          {"method", method_name},
                          {"designs", o.designs},
@@ -171,6 +171,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
           make_env_slots(cfg.envs, cfg.seed * 1'000'033ULL + static_cast<std::uint64_t>(round), [&] { return make_env(d); });
       const int iterations = o.ppo_iterations_per_design + (round == 0 ? o.warmup_iterations : 0);
       for (int k = 0; k < iterations; ++k) ppo_iteration(st, slots, cfg, o.workers, scratch);
+      iterations_here += iterations;
       std::unique_ptr<Environment> env = make_env(d);
       const Evaluation ev =
           evaluate(*env, deterministic_policy(Policy{st.ac, st.obs_norm, o.action}), o.eval_episodes, eval_seed);
@@ -182,7 +183,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
       rec.control_steps = st.control_steps;
       rec.wall_seconds = wall;
       ++done_here;
-      if (best < 0 || rec.score > out.history[static_cast<size_t>(best)].score) write_policy(dir / "best_policy.json");
+      if (best < 0 || rec.score > out.history[static_cast<size_t>(best)].score) write_policy(dir / "policy.json");
       commit(rec);
       write_outputs(slots);
       if (o.progress) {
@@ -195,7 +196,10 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
             round + 1, o.designs, st.control_steps, rec.score, rec.eval.success_rate, rec.eval.speed, b.score, deg);
         if (method && std::isfinite(out.history.back().region_length))
           line += fmt::format("  tr {:.3g}", out.history.back().region_length);
-        line += fmt::format("  wall {:.0f} s  ETA {:.0f} s", wall, elapsed / done_here * (o.designs - round - 1));
+        // ETA by PPO iterations still to run (round 0 carries the warm-up).
+        const double per_iteration = elapsed / static_cast<double>(iterations_here);
+        line += fmt::format("  wall {:.0f} s  ETA {:.0f} s", wall,
+                            per_iteration * (o.designs - round - 1) * o.ppo_iterations_per_design);
         o.progress(line);
       }
       continue;

@@ -4,7 +4,9 @@
 // is fine-tuned on them for ppo_iterations_per_design PPO iterations (warm
 // start: weights, normalizers and Adam state continue), and the pair is
 // scored by the deterministic policy on fixed evaluation seeds; the score
-// goes back to the method. Baselines on the same budget of control steps:
+// goes back to the method — the trust region in its local form
+// (design_method.h: no global Latin hypercube, restarts around the best), so
+// consecutive designs stay close. Baselines on the same budget of control steps:
 // "bo" and "random" propose designs the same way, and "fixed" keeps the
 // project's design (fixed design + RL).
 //
@@ -15,8 +17,9 @@
 // net speed are recorded beside it. Round 0 trains warmup_iterations more.
 //
 // After each round DIR/design_history.csv, best_design.json, policy.json
-// (the controller now), best_policy.json (the controller right after the best
-// design's round) and checkpoint.json are written atomically, checkpoint last.
+// (the controller right after the best design's round: it belongs to the best
+// design), final_policy.json (the controller now) and checkpoint.json are
+// written atomically, checkpoint last.
 // A killed run resumes from it: the method replays the recorded rounds
 // (deterministic given its Rng and the scores) and the controller continues
 // from the checkpoint, identical to an uninterrupted run.

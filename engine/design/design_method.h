@@ -32,15 +32,22 @@ class DesignMethod {
 
 // "trust_region": TuRBO-1 with a periodic GP and Thompson sampling over
 // settings.candidates points in the region; each restart begins with a
-// Latin hypercube of 2 * dims designs.
-std::unique_ptr<DesignMethod> make_trust_region_method(int dims, const TrustRegionSettings& settings);
+// Latin hypercube of 2 * dims designs. With `local`, as co-design needs it
+// (consecutive designs must stay close for the controller to carry over),
+// there is no global Latin hypercube: until the GP has two points, designs
+// are drawn uniformly in the region around the best one, and a restart
+// keeps the best design and starts the region afresh around it.
+std::unique_ptr<DesignMethod> make_trust_region_method(int dims, const TrustRegionSettings& settings,
+                                                       bool local = false);
 // "bo": global GP with expected improvement over `candidates` uniform points;
 // batches by the kriging believer. Begins with a Latin hypercube of 2 * dims.
 std::unique_ptr<DesignMethod> make_global_bo_method(int dims, int candidates);
 // "random": uniform designs.
 std::unique_ptr<DesignMethod> make_random_method(int dims);
 
-// The names make_design_method accepts (with the project's `_rl` spellings).
-std::unique_ptr<DesignMethod> make_design_method(const std::string& name, int dims, const OptimizerSettings& settings);
+// The names make_design_method accepts (with the project's `_rl` spellings);
+// `local` as for make_trust_region_method.
+std::unique_ptr<DesignMethod> make_design_method(const std::string& name, int dims, const OptimizerSettings& settings,
+                                                 bool local = false);
 
 }  // namespace squama

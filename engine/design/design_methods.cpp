@@ -54,11 +54,20 @@ struct InitialDesign {
 
 class TrustRegionMethod final : public DesignMethod {
  public:
-  TrustRegionMethod(int dims, const TrustRegionSettings& s) : dims_(dims), settings_(s) { restart(); }
+  TrustRegionMethod(int dims, const TrustRegionSettings& s, bool local) : dims_(dims), settings_(s), local_(local) {
+    restart();
+  }
 
   std::vector<DesignVector> propose(int count, Rng& rng) override {
-    if (!drawn_) init_.draw(2 * dims_, dims_, rng), drawn_ = true;
-    if (static_cast<int>(data_.X.size()) < 2 * dims_ && !init_.pending.empty()) return init_.take(count);
+    if (local_ && data_.X.size() < 2) {  // too little for a GP: uniform in the region around the best
+      const Eigen::MatrixXd C =
+          region_candidates(best_design(), region_sides(state_.length, std::vector<double>(dims_, 1.0)), count, rng);
+      std::vector<DesignVector> out;
+      for (Eigen::Index r = 0; r < C.rows(); ++r) out.push_back(row(C, r));
+      return out;
+    }
+    if (!local_ && !drawn_) init_.draw(2 * dims_, dims_, rng), drawn_ = true;
+    if (!local_ && static_cast<int>(data_.X.size()) < 2 * dims_ && !init_.pending.empty()) return init_.take(count);
     PeriodicGp gp(data_.matrix(), data_.scores(), rng);
     // Centre: the observed design with the best posterior mean (scores are noisy).
     Eigen::VectorXd mean;
@@ -82,7 +91,9 @@ class TrustRegionMethod final : public DesignMethod {
   }
 
   void observe(const std::vector<DesignVector>& d, const std::vector<double>& s) override {
-    const bool initial = static_cast<int>(data_.X.size()) < 2 * dims_;
+    for (size_t i = 0; i < d.size(); ++i)
+      if (best_.empty() || s[i] > best_score_) best_ = d[i], best_score_ = s[i];
+    const bool initial = !local_ && static_cast<int>(data_.X.size()) < 2 * dims_;
     data_.add(d, s);
     const double round_best = *std::max_element(s.begin(), s.end());
     if (initial) {
@@ -104,10 +115,25 @@ class TrustRegionMethod final : public DesignMethod {
     state_.length = settings_.length_init;
     data_ = Data{};
     drawn_ = false;
+    if (local_ && !best_.empty()) {  // keep the best design: the region restarts around it
+      data_.add({best_}, {best_score_});
+      state_.best = best_score_;
+    }
+  }
+
+  DesignVector best_design() const {
+    if (!data_.X.empty()) {
+      const auto it = std::max_element(data_.y.begin(), data_.y.end());
+      return data_.X[static_cast<size_t>(it - data_.y.begin())];
+    }
+    return best_.empty() ? DesignVector(static_cast<size_t>(dims_), 0.0) : best_;
   }
 
   int dims_;
   TrustRegionSettings settings_;
+  bool local_ = false;
+  DesignVector best_;  // best design seen (all restarts)
+  double best_score_ = 0.0;
   TrustRegionState state_;
   Data data_;  // since the last restart
   InitialDesign init_;
@@ -178,16 +204,17 @@ class RandomMethod final : public DesignMethod {
 
 }  // namespace
 
-std::unique_ptr<DesignMethod> make_trust_region_method(int dims, const TrustRegionSettings& s) {
-  return std::make_unique<TrustRegionMethod>(dims, s);
+std::unique_ptr<DesignMethod> make_trust_region_method(int dims, const TrustRegionSettings& s, bool local) {
+  return std::make_unique<TrustRegionMethod>(dims, s, local);
 }
 std::unique_ptr<DesignMethod> make_global_bo_method(int dims, int candidates) {
   return std::make_unique<GlobalBoMethod>(dims, candidates);
 }
 std::unique_ptr<DesignMethod> make_random_method(int dims) { return std::make_unique<RandomMethod>(dims); }
 
-std::unique_ptr<DesignMethod> make_design_method(const std::string& name, int dims, const OptimizerSettings& s) {
-  if (name == "trust_region") return make_trust_region_method(dims, s.trust_region);
+std::unique_ptr<DesignMethod> make_design_method(const std::string& name, int dims, const OptimizerSettings& s,
+                                                 bool local) {
+  if (name == "trust_region") return make_trust_region_method(dims, s.trust_region, local);
   if (name == "bo" || name == "bo_rl") return make_global_bo_method(dims, s.trust_region.candidates);
   if (name == "random" || name == "random_rl") return make_random_method(dims);
   throw UserError(fmt::format("optimizer method '{}' cannot propose designs here (design methods: trust_region, "

@@ -90,7 +90,7 @@ TEST_CASE("codesign cli: two rounds write a run folder with the best design and 
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK(r.output.find("design 2/2") != std::string::npos);
-  for (const char* f : {"design_history.csv", "best_design.json", "policy.json", "best_policy.json", "checkpoint.json",
+  for (const char* f : {"design_history.csv", "best_design.json", "policy.json", "final_policy.json", "checkpoint.json",
                         "project.toml", "run.json", "eval.json"})
     CHECK(fs::exists(out / f));
   const std::string history = squama::read_file(out / "design_history.csv");
@@ -99,7 +99,7 @@ TEST_CASE("codesign cli: two rounds write a run folder with the best design and 
   auto manifest = nlohmann::json::parse(squama::read_file(out / "run.json"));
   CHECK(manifest["control_steps"] == 2 * 2048);
   // The folder deploys and renders with its best design's policy.
-  CHECK(run_squama("deploy " + q(out / "project.toml") + " --policy " + q(out / "best_policy.json") + " --out " +
+  CHECK(run_squama("deploy " + q(out / "project.toml") + " --policy " + q(out / "policy.json") + " --out " +
                    q(out / "bundle"))
             .exit_code == 0);
   CHECK(run_squama("render " + q(out) + " --view history --out " + q(out / "history.png")).exit_code == 0);

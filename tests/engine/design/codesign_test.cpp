@@ -65,7 +65,7 @@ TEST_CASE("codesign: the trust region moves to strong designs while one controll
   for (int i = 0; i < 10; ++i) early += gain(r.history[i].orientation[0]), late += gain(r.history[30 + i].orientation[0]);
   CHECK(late > early);
   CHECK(r.history.back().control_steps == 40 * 512);
-  for (const char* f : {"design_history.csv", "best_design.json", "policy.json", "best_policy.json", "checkpoint.json"})
+  for (const char* f : {"design_history.csv", "best_design.json", "policy.json", "final_policy.json", "checkpoint.json"})
     CHECK(std::filesystem::exists(std::filesystem::path(o.out_dir) / f));
 }
 
@@ -90,6 +90,6 @@ TEST_CASE("codesign: a stopped run resumes to the uninterrupted result") {
     CHECK(rest.history[i].orientation == full.history[i].orientation);
     CHECK(rest.history[i].score == full.history[i].score);
   }
-  CHECK(read_file(std::filesystem::path(part.out_dir) / "policy.json") ==
-        read_file(std::filesystem::path(whole.out_dir) / "policy.json"));
+  for (const char* f : {"policy.json", "final_policy.json"})
+    CHECK(read_file(std::filesystem::path(part.out_dir) / f) == read_file(std::filesystem::path(whole.out_dir) / f));
 }
