@@ -97,8 +97,7 @@ void add_codesign_command(CLI::App& app) {
       const Evaluation e = evaluate(*env, deterministic_policy(policy), 16, c.ppo.seed + 2'000'003);
       nlohmann::json ej = nav_summary_json(e.summary);
       ej["policy"] = "policy.json (deterministic)";
-      ej["orientation_deg"] = nlohmann::json::array();
-      for (double d : best.orientation) ej["orientation_deg"].push_back(d * 180.0 / kPi);
+      ej["orientation_deg"] = to_degrees(best.orientation);
       write_file_atomic(o->out + "/eval.json", ej.dump(2) + "\n");
       std::printf("best design (round %d): %s deg; 16-episode eval: success %.3f, speed %.4f m/s, net speed %.4f m/s\n",
                   best.round, ej["orientation_deg"].dump().c_str(), e.summary.success_rate, e.summary.speed,

@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "engine/design/design_comparison.h"
 #include "engine/design/design_search.h"
+#include "engine/design/design_table.h"
 #include "engine/io/data_dir.h"
 #include "engine/io/design_file.h"
 #include "engine/io/project_reader.h"
@@ -24,12 +25,6 @@
 namespace squama::app {
 
 namespace {
-
-std::string degrees(const std::vector<double>& rad) {
-  std::string s;
-  for (double d : rad) s += fmt::format("{}{:.1f}", s.empty() ? "" : ", ", d * 180.0 / kPi);
-  return s;
-}
 
 struct Options {
   std::string project, design, out, scales_dir, method, compare;
@@ -85,12 +80,12 @@ DesignSearchResult search_into(const Setup& setup, const ScaleLibrary& scales, c
       {"workers", setup.workers},
       {"control_steps", r.history.back().control_steps},
       {"finished", r.finished},
-      {"best_heading_change_deg", run.summary.heading_change * 180.0 / kPi},
+      {"best_heading_change_deg", rad_to_deg(run.summary.heading_change)},
       {"best_forward_distance_m", run.summary.forward_distance},
       {"wall_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
   write_file_atomic(dir + "/run.json", manifest.dump(2) + "\n");
   std::fprintf(stderr, "%sbest design in %.0f s: forward %.3f m, heading change %.1f deg\n", prefix.c_str(),
-               p.sim.duration, run.summary.forward_distance, run.summary.heading_change * 180.0 / kPi);
+               p.sim.duration, run.summary.forward_distance, rad_to_deg(run.summary.heading_change));
   return r;
 }
 
@@ -178,9 +173,9 @@ void add_design_command(CLI::App& app) {
     const DesignRecord& start = r.history.front();
     const DesignRecord& best = r.history[static_cast<size_t>(r.best)];
     std::printf("%-22s %-34s %s\n", "", "orientation (deg)", s.score_name.c_str());
-    std::printf("%-22s %-34s %.6g\n", "project's design", degrees(start.orientation).c_str(), start.score);
+    std::printf("%-22s %-34s %.6g\n", "project's design", degrees_text(start.orientation, 1).c_str(), start.score);
     std::printf("%-22s %-34s %.6g\n", fmt::format("best (evaluation {})", best.evaluation).c_str(),
-                degrees(best.orientation).c_str(), best.score);
+                degrees_text(best.orientation, 1).c_str(), best.score);
     std::printf("wrote %s/design_history.csv, best_design.json, project.toml, trajectory.csv, summary.json, run.json%s\n",
                 o->out.c_str(), r.finished ? "" : " (stopped early: --resume continues)");
   });

@@ -9,6 +9,7 @@
 #include "engine/io/design_file.h"
 #include "engine/io/project_reader.h"
 #include "engine/task/open_loop_run.h"
+#include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 
 namespace squama::app {
@@ -43,7 +44,7 @@ void add_simulate_command(CLI::App& app) {
     write_file_atomic(dir + "/trajectory.csv", trajectory_csv(p, run.samples));
     nlohmann::json summary = summary_json(run.summary);
     summary["project"] = opt->project;
-    summary["orientation_deg"] = nlohmann::json::parse(design_file_json(p, p.design.orientation))["orientation_deg"];
+    summary["orientation_deg"] = to_degrees(p.design.orientation);
     write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
     write_project(p, dir + "/project.toml");  // the project as run (design applied): `squama render DIR`
     const RunSummary& r = run.summary;

@@ -14,16 +14,6 @@
 
 namespace squama::app {
 
-namespace {
-
-nlohmann::json orientation_deg(const Project& p) {
-  nlohmann::json out = nlohmann::json::array();
-  for (double d : p.design.orientation) out.push_back(d * 180.0 / kPi);
-  return out;
-}
-
-}  // namespace
-
 void add_train_command(CLI::App& app) {
   struct Options {
     std::string project, design, out, scales_dir;
@@ -78,7 +68,7 @@ void add_train_command(CLI::App& app) {
                                {"method", "ppo"},
                                {"squama_version", SQUAMA_VERSION},
                                {"project", opt->project},
-                               {"orientation_deg", orientation_deg(p.project)},
+                               {"orientation_deg", to_degrees(p.project.design.orientation)},
                                {"seed", opt->seed},
                                {"control_steps", cfg.total_steps},
                                {"workers", o.workers},

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "engine/design/design_method.h"
+#include "engine/design/design_table.h"
 #include "engine/design/free_links.h"
 #include "engine/design/trust_region.h"
 #include "engine/io/json_file.h"
@@ -33,12 +34,6 @@ std::string canonical(const std::string& m) {
   return m;
 }
 
-nlohmann::json degrees(const std::vector<double>& rad) {
-  nlohmann::json out = nlohmann::json::array();
-  for (double d : rad) out.push_back(d * 180.0 / kPi);
-  return out;
-}
-
 }  // namespace
 
 CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, const CodesignOptions& o) {
@@ -48,15 +43,13 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
   const FreeLinks free(p);
   if (free.empty() && method_name != "fixed")
     throw UserError(p.source_file + ": [design] frozen: every link is frozen; nothing to optimize");
-  auto embed = [&](const DesignVector& x) { return free.embed(x); };
-  auto free_part = [&](const std::vector<double>& full) { return free.free_part(full); };
   std::unique_ptr<DesignMethod> method;
   if (method_name != "fixed") method = make_design_method(method_name, free.size(), o.settings, /*local=*/true);
 
   PpoConfig cfg = o.ppo;
   cfg.total_steps =
       (static_cast<long long>(o.designs) * o.ppo_iterations_per_design + o.warmup_iterations) * cfg.batch();
-  const std::vector<double> d0 = embed(free_part(p.design.orientation));
+  const std::vector<double> d0 = free.embed(free.free_part(p.design.orientation));
   int observations = 0, actions = 0;
   {
     std::unique_ptr<Environment> env = make_env(d0);
@@ -119,7 +112,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
   auto write_outputs = [&](const std::vector<EnvSlot>& slots) {
     write_file_atomic(dir / "design_history.csv", codesign_history_csv(p, out.history));
     const CodesignRecord& b = out.history[static_cast<size_t>(out.best)];
-    nlohmann::json bj = {{"orientation_deg", degrees(b.orientation)}, {"score", b.score},
+    nlohmann::json bj = {{"orientation_deg", to_degrees(b.orientation)}, {"score", b.score},
                          {"objective", "mean_eval_return"},          {"round", b.round},
                          {"method", method_name},                 {"seed", cfg.seed},
                          {"eval", nav_summary_json(b.eval)}};
@@ -148,7 +141,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
     out.history.push_back(rec);
     if (best < 0 || rec.score > out.history[static_cast<size_t>(best)].score) best = rec.round;
     out.best = best;
-    if (method) method->observe({free_part(rec.orientation)}, {rec.score});
+    if (method) method->observe({free.free_part(rec.orientation)}, {rec.score});
     out.history.back().region_length = method ? method->region_length() : kNaN;
     out.history.back().best_score = out.history[static_cast<size_t>(best)].score;
   };
@@ -156,7 +149,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
   for (int round = 0; round < o.designs; ++round) {
     if (o.stop_after > 0 && done_here >= o.stop_after) break;
     std::vector<double> d = d0;
-    if (round > 0 && method) d = embed(method->propose(1, rng).at(0));
+    if (round > 0 && method) d = free.embed(method->propose(1, rng).at(0));
     CodesignRecord rec;
     const bool replay = round < static_cast<int>(cached.size());
     if (replay) {
@@ -188,12 +181,11 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
       write_outputs(slots);
       if (o.progress) {
         const CodesignRecord& b = out.history[static_cast<size_t>(best)];
-        std::string deg;
-        for (double a : b.orientation) deg += fmt::format("{}{:.0f}", deg.empty() ? "" : ", ", a * 180.0 / kPi);
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
         std::string line = fmt::format(
             "design {}/{}  steps {}  return {:.3f} (success {:.2f}, speed {:.4f} m/s)  best {:.3f} at ({}) deg",
-            round + 1, o.designs, st.control_steps, rec.score, rec.eval.success_rate, rec.eval.speed, b.score, deg);
+            round + 1, o.designs, st.control_steps, rec.score, rec.eval.success_rate, rec.eval.speed, b.score,
+            degrees_text(b.orientation));
         if (method && std::isfinite(out.history.back().region_length))
           line += fmt::format("  tr {:.3g}", out.history.back().region_length);
         // ETA by PPO iterations still to run (round 0 carries the warm-up).
@@ -211,17 +203,12 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
 }
 
 std::string codesign_history_csv(const Project& p, const std::vector<CodesignRecord>& history) {
-  std::string out = "iteration";
-  for (const Link& l : p.links) out += "," + l.name + "_deg";
-  out += ",score,best_score,tr_length,success_rate,speed_m_s,targets_reached,control_steps,wall_seconds\n";
-  auto num = [](double v) { return std::isfinite(v) ? fmt::format("{:.10g}", v) : std::string(); };
-  for (const CodesignRecord& r : history) {
-    out += std::to_string(r.round);
-    for (double d : r.orientation) out += "," + num(d * 180.0 / kPi);
-    out += fmt::format(",{},{},{},{},{},{},{},{:.3f}\n", num(r.score), num(r.best_score), num(r.region_length),
-                       num(r.eval.success_rate), num(r.eval.speed), r.eval.targets_reached, r.control_steps,
-                       r.wall_seconds);
-  }
+  std::string out = "iteration" + link_degree_header(p) +
+                    ",score,best_score,tr_length,success_rate,speed_m_s,targets_reached,control_steps,wall_seconds\n";
+  for (const CodesignRecord& r : history)
+    out += fmt::format("{}{},{},{},{},{},{},{},{},{:.3f}\n", r.round, degree_cells(r.orientation), csv_number(r.score),
+                       csv_number(r.best_score), csv_number(r.region_length), csv_number(r.eval.success_rate),
+                       csv_number(r.eval.speed), r.eval.targets_reached, r.control_steps, r.wall_seconds);
   return out;
 }
 

@@ -24,7 +24,7 @@ class OpenLoopObjective final : public DesignObjective {
       switch (p.task.objective) {
         case Objective::forward_distance: return s.forward_distance;
         case Objective::turning: return -s.heading_dot;
-        case Objective::rotation: return std::abs(s.heading_change) * 180.0 / kPi;
+        case Objective::rotation: return rad_to_deg(std::abs(s.heading_change));
         case Objective::displacement: {
           const Vec2 d = s.final_com - s.initial_com;
           return d.x * std::cos(p.task.direction) + d.y * std::sin(p.task.direction);

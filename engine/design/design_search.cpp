@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "engine/design/design_method.h"
+#include "engine/design/design_table.h"
 #include "engine/design/free_links.h"
 #include "engine/design/trust_region.h"
 #include "engine/io/json_file.h"
@@ -237,7 +238,7 @@ class Search {
       x = free_part(result_.history[static_cast<size_t>(result_.best)].orientation);
       Rng rng(o_.seed, 0xA110 + before);
       for (unsigned i = 0; i < dims; ++i) {  // the best design, nudged, unwrapped into the box
-        x[i] = wrap_angle(x[i] + 0.5 * (rng.uniform() - 0.5));
+        x[i] = wrap_two_pi(x[i] + 0.5 * (rng.uniform() - 0.5));
         while (x[i] < lower[i]) x[i] += 2.0 * kPi;
         while (x[i] > upper[i]) x[i] -= 2.0 * kPi;
       }
@@ -280,9 +281,7 @@ class Search {
     write_file_atomic(dir / "design_history.csv", design_history_csv(p_, result_.history));
     const DesignRecord& b = result_.history[static_cast<size_t>(result_.best)];
     nlohmann::json best;
-    nlohmann::json deg = nlohmann::json::array();
-    for (double d : b.orientation) deg.push_back(d * 180.0 / kPi);
-    best["orientation_deg"] = deg;
+    best["orientation_deg"] = to_degrees(b.orientation);
     best["score"] = b.diverged ? nlohmann::json(nullptr) : nlohmann::json(b.score);
     best["objective"] = o_.score_name;
     best["evaluation"] = b.evaluation;
@@ -306,15 +305,13 @@ class Search {
     if (!o_.progress) return;
     const DesignRecord& last = result_.history.back();
     const DesignRecord& b = result_.history[static_cast<size_t>(result_.best)];
-    std::string deg;
-    for (double d : b.orientation) deg += fmt::format("{}{:.0f}", deg.empty() ? "" : ", ", d * 180.0 / kPi);
     const int n = static_cast<int>(result_.history.size());
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
     const int done_here = n - resumed_;
     const double eta = done_here > 0 ? elapsed / done_here * (o_.evaluations - n) : 0.0;
     std::string line = fmt::format("round {}  eval {}/{}  score {}  best {:.4g} at ({}) deg", last.round, n,
                                    o_.evaluations, last.diverged ? "diverged" : fmt::format("{:.4g}", last.score),
-                                   b.score, deg);
+                                   b.score, degrees_text(b.orientation));
     if (std::isfinite(last.region_length)) line += fmt::format("  tr {:.3g}", last.region_length);
     line += fmt::format("  wall {:.0f} s  ETA {:.0f} s", elapsed, eta);
     o_.progress(line);
@@ -344,16 +341,12 @@ DesignSearchResult run_design_search(const Project& p, const ObjectiveFactory& m
 }
 
 std::string design_history_csv(const Project& p, const std::vector<DesignRecord>& history) {
-  std::string out = "iteration,evaluation,restart";
-  for (const Link& l : p.links) out += "," + l.name + "_deg";
-  out += ",score,best_score,tr_length,diverged,control_steps,wall_seconds\n";
-  auto num = [](double v) { return std::isfinite(v) ? fmt::format("{:.10g}", v) : std::string(); };
-  for (const DesignRecord& r : history) {
-    out += fmt::format("{},{},{}", r.round, r.evaluation, r.restart);
-    for (double d : r.orientation) out += "," + num(d * 180.0 / kPi);
-    out += fmt::format(",{},{},{},{},{},{:.3f}\n", num(r.score), num(r.best_score), num(r.region_length),
-                       r.diverged ? 1 : 0, r.control_steps, r.wall_seconds);
-  }
+  std::string out = "iteration,evaluation,restart" + link_degree_header(p) +
+                    ",score,best_score,tr_length,diverged,control_steps,wall_seconds\n";
+  for (const DesignRecord& r : history)
+    out += fmt::format("{},{},{}{},{},{},{},{},{},{:.3f}\n", r.round, r.evaluation, r.restart, degree_cells(r.orientation),
+                       csv_number(r.score), csv_number(r.best_score), csv_number(r.region_length), r.diverged ? 1 : 0,
+                       r.control_steps, r.wall_seconds);
   return out;
 }
 

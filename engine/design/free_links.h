@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "engine/design/trust_region.h"
+#include "engine/util/angles.h"
 #include "engine/model/project.h"
 
 namespace squama {
@@ -21,12 +21,12 @@ class FreeLinks {
   // The project's design with the free links set from x.
   std::vector<double> embed(const std::vector<double>& x) const {
     std::vector<double> full = start_;
-    for (size_t k = 0; k < index_.size(); ++k) full[static_cast<size_t>(index_[k])] = wrap_angle(x[k]);
+    for (size_t k = 0; k < index_.size(); ++k) full[static_cast<size_t>(index_[k])] = wrap_two_pi(x[k]);
     return full;
   }
   std::vector<double> free_part(const std::vector<double>& full) const {
     std::vector<double> x;
-    for (int i : index_) x.push_back(wrap_angle(full[static_cast<size_t>(i)]));
+    for (int i : index_) x.push_back(wrap_two_pi(full[static_cast<size_t>(i)]));
     return x;
   }
 

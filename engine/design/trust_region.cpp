@@ -41,18 +41,12 @@ std::vector<double> region_sides(double length, const std::vector<double>& ls) {
   return sides;
 }
 
-double wrap_angle(double a) {
-  double w = std::fmod(a, 2.0 * kPi);
-  if (w < 0) w += 2.0 * kPi;
-  return w >= 2.0 * kPi ? 0.0 : w;
-}
-
 Eigen::MatrixXd region_candidates(const std::vector<double>& centre, const std::vector<double>& sides, int count,
                                   Rng& rng) {
   const int k = static_cast<int>(centre.size());
   Eigen::MatrixXd X(count, k);
   for (int c = 0; c < count; ++c)
-    for (int i = 0; i < k; ++i) X(c, i) = wrap_angle(centre[i] + 2.0 * kPi * sides[i] * (rng.uniform() - 0.5));
+    for (int i = 0; i < k; ++i) X(c, i) = wrap_two_pi(centre[i] + 2.0 * kPi * sides[i] * (rng.uniform() - 0.5));
   return X;
 }
 

@@ -42,7 +42,4 @@ Eigen::MatrixXd region_candidates(const std::vector<double>& centre, const std::
 // `count` points of a Latin hypercube over [0, 2 pi)^dims, one per row.
 Eigen::MatrixXd latin_hypercube(int count, int dims, Rng& rng);
 
-// The angle wrapped to [0, 2 pi).
-double wrap_angle(double a);
-
 }  // namespace squama
