@@ -88,10 +88,11 @@ void add_codesign_command(CLI::App& app) {
                                {"ppo_iterations_per_design", c.ppo_iterations_per_design},
                                {"warmup_iterations", c.warmup_iterations},
                                {"control_steps", r.history.back().control_steps},
+                               {"eval_control_steps", r.history.back().eval_control_steps},
                                {"workers", c.workers},
                                {"finished", r.finished}};
     if (r.finished) {
-      // The best design with the controller saved right after its round, on 16 fresh episodes.
+      // The best design with the controller that gave it its latest score, on 16 fresh episodes.
       const Policy policy = load_policy(o->out + "/policy.json");
       std::unique_ptr<Environment> env = nav.make_env(best.orientation);
       const Evaluation e = evaluate(*env, deterministic_policy(policy), 16, c.ppo.seed + 2'000'003);
@@ -106,7 +107,7 @@ void add_codesign_command(CLI::App& app) {
     manifest["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_file_atomic(o->out + "/run.json", manifest.dump(2) + "\n");
     std::printf("start design: eval return %.3f, net speed %.4f m/s; best (round %d): return %.3f, net speed %.4f m/s\n",
-                start.score, start.eval.net_speed, best.round, best.score, best.eval.net_speed);
+                start.score, start.eval.net_speed, best.round, r.history.back().best_score, best.eval.net_speed);
     std::printf("wrote %s/design_history.csv, best_design.json, policy.json (best design's), final_policy.json, project.toml, run.json%s\n",
                 o->out.c_str(), r.finished ? ", eval.json" : " (stopped early: --resume continues)");
   });

@@ -8,6 +8,7 @@
 #include "engine/io/data_dir.h"
 #include "engine/io/design_file.h"
 #include "engine/io/project_reader.h"
+#include "engine/design/design_objective.h"
 #include "engine/task/open_loop_run.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
@@ -45,6 +46,9 @@ void add_simulate_command(CLI::App& app) {
     nlohmann::json summary = summary_json(run.summary);
     summary["project"] = opt->project;
     summary["orientation_deg"] = to_degrees(p.design.orientation);
+    summary["orientation_rad"] = p.design.orientation;
+    if (p.task.type == TaskType::open_loop)  // what `squama design` scores this design
+      summary["objective"] = {{"name", objective_label(p)}, {"score", objective_score(p, run.summary)}};
     write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
     write_project(p, dir + "/project.toml");  // the project as run (design applied): `squama render DIR`
     const RunSummary& r = run.summary;

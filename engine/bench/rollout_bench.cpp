@@ -17,7 +17,8 @@ std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file,
   for (int n : workers) {
     std::vector<EnvSlot> slots = make_env_slots(cfg.envs, cfg.seed, [&] { return p.make_env(); });
     PpoState st =
-        make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size());
+        make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size(),
+                       slots[0].env->design_inputs());
     RolloutBuffer buf;
     double best = 1e300;
     for (int r = 0; r < repeats; ++r) {

@@ -58,6 +58,9 @@ PolicyFile read_policy_file(const std::string& file, int obs_size, int action_si
     r.fail("observation.clip", "must be > 0");
   if (obs.contains("epsilon") && r.number(obs["epsilon"], "observation.epsilon") < 0)
     r.fail("observation.epsilon", "must be >= 0");
+  if (obs.contains("fixed"))
+    for (double v : r.numbers(obs["fixed"], "observation.fixed", size_t(obs_size)))
+      if (v != 0.0 && v != 1.0) r.fail("observation.fixed", "entries must be 0 or 1");
   const json& layers = r.member(doc, "layers", "");
   if (!layers.is_array() || layers.empty()) r.fail("layers", "must be a non-empty array");
   json sizes = json::array({obs_size});

@@ -1,9 +1,10 @@
 // A trained closed-loop policy as run.py evaluates it (format "squama-policy-1"):
 //   {"format": "squama-policy-1",
-//    "observation": {"mean": [N], "var": [N], "clip": 10.0, "epsilon": 1e-8},
+//    "observation": {"mean": [N], "var": [N], "clip": 10.0, "epsilon": 1e-8, "fixed": [N]},
 //    "layers": [{"weights": [[in] x out], "bias": [out], "activation": "tanh"|"linear"}, ...],
 //    "action": {"scale": [J], "offset": [J], "clip": 1.0}}
-// obs_n = clip((obs - mean) / sqrt(var + epsilon), -clip, clip); each layer computes
+// obs_n = clip((obs - mean) / sqrt(var + epsilon), -clip, clip), except obs_n = obs
+// where the optional "fixed" (0/1 per entry) is 1 (the design inputs); each layer computes
 // act(W x + b) with W stored row-major (one row per output, like torch.nn.Linear);
 // the joint reference is q_ref[j] = offset[j] + scale[j] * clip(a[j], -clip, clip) [rad],
 // then clamped to the joint limits. N = observation_size(project) (bundle_manifest.h),

@@ -37,7 +37,8 @@ motion-capture bridge, or line by line from --state-file (JSON lines; a replay):
 The newest datagram is used each step; joint rates are finite differences over
 one control period (0 at the first step).
 
-Policy ("squama-policy-1"): obs_n = clip((obs - mean)/sqrt(var + epsilon), +-clip);
+Policy ("squama-policy-1"): obs_n = clip((obs - mean)/sqrt(var + epsilon), +-clip),
+or obs_n = obs where observation.fixed is 1 (the design inputs, never rescaled);
 layers act(W x + b), W row-major (out x in), act tanh | linear; reference
 q_ref = offset + scale * clip(a, +-action.clip) [rad], clamped to the joint
 limits, mapped to a servo position as below.
@@ -229,13 +230,14 @@ class MLP:
         obs = policy["observation"]
         self.mean, self.var = obs["mean"], obs["var"]
         self.obs_clip, self.eps = obs["clip"], obs.get("epsilon", 1e-8)
+        self.fixed = obs.get("fixed", [0] * len(self.mean))
         self.layers = [(l["weights"], l["bias"], l["activation"]) for l in policy["layers"]]
         act = policy["action"]
         self.scale, self.offset, self.act_clip = act["scale"], act["offset"], act.get("clip", 1.0)
 
     def __call__(self, obs):
-        x = [max(-self.obs_clip, min(self.obs_clip, (o - m) / math.sqrt(v + self.eps)))
-             for o, m, v in zip(obs, self.mean, self.var)]
+        x = [o if f else max(-self.obs_clip, min(self.obs_clip, (o - m) / math.sqrt(v + self.eps)))
+             for o, m, v, f in zip(obs, self.mean, self.var, self.fixed)]
         for weights, bias, activation in self.layers:
             x = [sum(w * xi for w, xi in zip(row, x)) + b for row, b in zip(weights, bias)]
             if activation == "tanh":

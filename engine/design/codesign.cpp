@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kFormat = "squama-codesign-checkpoint-1";
+constexpr const char* kFormat = "squama-codesign-checkpoint-2";
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string canonical(const std::string& m) {
@@ -44,19 +45,22 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
   if (free.empty() && method_name != "fixed")
     throw UserError(p.source_file + ": [design] frozen: every link is frozen; nothing to optimize");
   std::unique_ptr<DesignMethod> method;
-  if (method_name != "fixed") method = make_design_method(method_name, free.size(), o.settings, /*local=*/true);
+  OptimizerSettings settings = o.settings;
+  settings.trust_region = with_defaults(settings.trust_region, codesign_region_defaults());
+  if (method_name != "fixed") method = make_design_method(method_name, free.size(), settings, /*local=*/true);
 
   PpoConfig cfg = o.ppo;
   cfg.total_steps =
       (static_cast<long long>(o.designs) * o.ppo_iterations_per_design + o.warmup_iterations) * cfg.batch();
   const std::vector<double> d0 = free.embed(free.free_part(p.design.orientation));
-  int observations = 0, actions = 0;
+  int observations = 0, actions = 0, design_inputs = 0;
   {
     std::unique_ptr<Environment> env = make_env(d0);
     observations = env->observation_size();
     actions = env->action_size();
+    design_inputs = env->design_inputs();
   }
-  PpoState st = make_ppo_state(cfg, observations, actions);
+  PpoState st = make_ppo_state(cfg, observations, actions, design_inputs);
   const std::uint64_t eval_seed = cfg.seed + 1'000'003;
 
   // Resume: the recorded rounds and the controller after the last of them.
@@ -82,6 +86,14 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
       c.round = r.at("round").get<int>();
       c.orientation = r.at("orientation_rad").get<std::vector<double>>();
       c.score = r.at("score").get<double>();
+      c.score_se = r.at("score_se").get<double>();
+      for (const auto& f : r.at("refreshed")) {
+        const int at = f.at(0).get<int>();
+        if (at < 0 || at >= static_cast<int>(cached.size()))
+          throw UserError(fmt::format("{}: records[{}].refreshed: round {} is not an earlier round", file, cached.size(), at));
+        c.refreshed.emplace_back(at, f.at(1).get<double>());
+      }
+      c.eval_control_steps = r.at("eval_control_steps").get<long long>();
       const auto& e = r.at("eval");
       c.eval.episodes = e.at("episodes").get<int>();
       c.eval.targets_reached = e.at("targets_reached").get<int>();
@@ -103,8 +115,25 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
   Rng rng(cfg.seed, 0x5EED);
   PpoScratch scratch;
   double wall = cached.empty() ? 0.0 : cached.back().wall_seconds;
-  int best = -1, done_here = 0, iterations_here = 0;
+  int done_here = 0, iterations_here = 0;
   const auto t_start = std::chrono::steady_clock::now();
+  // Each evaluated design's latest score: refreshed ones replace older ones.
+  std::vector<double> latest;
+  std::vector<bool> fresh;  // scored by the current controller
+  long long eval_steps = cached.empty() ? 0 : cached.back().eval_control_steps;
+
+  auto incumbent = [&]() {
+    int b = -1;
+    for (size_t i = 0; i < latest.size(); ++i)
+      if (b < 0 || latest[i] > latest[static_cast<size_t>(b)]) b = static_cast<int>(i);
+    return b;
+  };
+  auto score_design = [&](const std::vector<double>& d) {
+    std::unique_ptr<Environment> env = make_env(d);
+    Evaluation ev = evaluate(*env, deterministic_policy(Policy{st.ac, st.obs_norm, o.action}), o.eval_episodes, eval_seed);
+    eval_steps += ev.control_steps;
+    return ev;
+  };
 
   auto write_policy = [&](const fs::path& file) {
     write_file_atomic(file, policy_json(st.ac, st.obs_norm, o.action, o.observation_layout).dump(1) + "\n");
@@ -112,7 +141,8 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
   auto write_outputs = [&](const std::vector<EnvSlot>& slots) {
     write_file_atomic(dir / "design_history.csv", codesign_history_csv(p, out.history));
     const CodesignRecord& b = out.history[static_cast<size_t>(out.best)];
-    nlohmann::json bj = {{"orientation_deg", to_degrees(b.orientation)}, {"score", b.score},
+    nlohmann::json bj = {{"orientation_deg", to_degrees(b.orientation)}, {"orientation_rad", b.orientation},
+                         {"score", latest[static_cast<size_t>(out.best)]},
                          {"objective", "mean_eval_return"},          {"round", b.round},
                          {"method", method_name},                 {"seed", cfg.seed},
                          {"eval", nav_summary_json(b.eval)}};
@@ -126,24 +156,44 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
                          {"warmup_iterations", o.warmup_iterations},
                          {"records", nlohmann::json::array()},
                          {"ppo", checkpoint_json(cfg, st, slots, {}, wall)}};
-    for (const CodesignRecord& r : out.history)
+    for (const CodesignRecord& r : out.history) {
+      nlohmann::json refreshed = nlohmann::json::array();
+      for (const auto& [round, score] : r.refreshed) refreshed.push_back({round, score});
       ck["records"].push_back({{"round", r.round},
                                {"orientation_rad", r.orientation},
                                {"score", r.score},
+                               {"score_se", r.score_se},
+                               {"refreshed", refreshed},
                                {"eval", nav_summary_json(r.eval)},
                                {"control_steps", r.control_steps},
+                               {"eval_control_steps", r.eval_control_steps},
                                {"wall_seconds", r.wall_seconds}});
+    }
     write_file_atomic(dir / "checkpoint.json", ck.dump() + "\n");
   };
 
-  // A round's record into the history and its score to the method.
+  // A round into the history, and its scores to the method: the refreshed
+  // incumbents (told again: they replace the older scores) and the new design.
   auto commit = [&](const CodesignRecord& rec) {
+    std::vector<DesignVector> told;
+    std::vector<double> scores;
+    std::fill(fresh.begin(), fresh.end(), false);
+    for (const auto& [round, score] : rec.refreshed) {
+      latest[static_cast<size_t>(round)] = score;
+      fresh[static_cast<size_t>(round)] = true;
+      told.push_back(free.free_part(out.history[static_cast<size_t>(round)].orientation));
+      scores.push_back(score);
+    }
     out.history.push_back(rec);
-    if (best < 0 || rec.score > out.history[static_cast<size_t>(best)].score) best = rec.round;
-    out.best = best;
-    if (method) method->observe({free.free_part(rec.orientation)}, {rec.score});
-    out.history.back().region_length = method ? method->region_length() : kNaN;
-    out.history.back().best_score = out.history[static_cast<size_t>(best)].score;
+    latest.push_back(rec.score);
+    fresh.push_back(true);
+    told.push_back(free.free_part(rec.orientation));
+    scores.push_back(rec.score);
+    if (method) method->observe(told, scores);
+    out.best = incumbent();
+    CodesignRecord& back = out.history.back();
+    back.region_length = method ? method->region_length() : kNaN;
+    back.best_score = latest[static_cast<size_t>(out.best)];
   };
 
   for (int round = 0; round < o.designs; ++round) {
@@ -158,45 +208,67 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
         throw UserError(fmt::format("{}: round {}: the replayed design differs from the recorded one (the project, "
                                     "method or seed changed since the checkpoint)",
                                     ckpt.string(), round));
-    } else {
-      const auto t0 = std::chrono::steady_clock::now();
-      std::vector<EnvSlot> slots =
-          make_env_slots(cfg.envs, cfg.seed * 1'000'033ULL + static_cast<std::uint64_t>(round), [&] { return make_env(d); });
-      const int iterations = o.ppo_iterations_per_design + (round == 0 ? o.warmup_iterations : 0);
-      for (int k = 0; k < iterations; ++k) ppo_iteration(st, slots, cfg, o.workers, scratch);
-      iterations_here += iterations;
-      std::unique_ptr<Environment> env = make_env(d);
-      const Evaluation ev =
-          evaluate(*env, deterministic_policy(Policy{st.ac, st.obs_norm, o.action}), o.eval_episodes, eval_seed);
-      wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      rec.round = round;
-      rec.orientation = d;
-      rec.eval = ev.summary;
-      rec.score = ev.summary.mean_return;
-      rec.control_steps = st.control_steps;
-      rec.wall_seconds = wall;
-      ++done_here;
-      if (best < 0 || rec.score > out.history[static_cast<size_t>(best)].score) write_policy(dir / "policy.json");
       commit(rec);
-      write_outputs(slots);
-      if (o.progress) {
-        const CodesignRecord& b = out.history[static_cast<size_t>(best)];
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-        std::string line = fmt::format(
-            "design {}/{}  steps {}  return {:.3f} (success {:.2f}, speed {:.4f} m/s)  best {:.3f} at ({}) deg",
-            round + 1, o.designs, st.control_steps, rec.score, rec.eval.success_rate, rec.eval.speed, b.score,
-            degrees_text(b.orientation));
-        if (method && std::isfinite(out.history.back().region_length))
-          line += fmt::format("  tr {:.3g}", out.history.back().region_length);
-        // ETA by PPO iterations still to run (round 0 carries the warm-up).
-        const double per_iteration = elapsed / static_cast<double>(iterations_here);
-        line += fmt::format("  wall {:.0f} s  ETA {:.0f} s", wall,
-                            per_iteration * (o.designs - round - 1) * o.ppo_iterations_per_design);
-        o.progress(line);
-      }
       continue;
     }
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<EnvSlot> slots =
+        make_env_slots(cfg.envs, cfg.seed * 1'000'033ULL + static_cast<std::uint64_t>(round), [&] { return make_env(d); });
+    const int iterations = o.ppo_iterations_per_design + (round == 0 ? o.warmup_iterations : 0);
+    for (int k = 0; k < iterations; ++k) ppo_iteration(st, slots, cfg, o.workers, scratch);
+    iterations_here += iterations;
+    const Evaluation ev = score_design(d);
+    rec.round = round;
+    rec.orientation = d;
+    rec.eval = ev.summary;
+    rec.score = ev.summary.mean_return;
+    rec.score_se = ev.return_standard_error();
+    // The controller improves from round to round, so an incumbent scored
+    // rounds ago was scored by a weaker one: re-score it (on the same
+    // episodes) with the controller that scored the new design, until the
+    // best design's score is a current one (at most 3 re-scorings a round).
+    {
+      std::vector<double> trial = latest;
+      std::vector<bool> now(latest.size(), false);
+      trial.push_back(rec.score);
+      now.push_back(true);
+      for (int k = 0; k < 3; ++k) {
+        size_t b = 0;
+        for (size_t i = 1; i < trial.size(); ++i)
+          if (trial[i] > trial[b]) b = i;
+        if (now[b]) break;
+        const double refreshed = score_design(out.history[b].orientation).summary.mean_return;
+        rec.refreshed.emplace_back(static_cast<int>(b), refreshed);
+        trial[b] = refreshed;
+        now[b] = true;
+      }
+    }
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rec.control_steps = st.control_steps;
+    rec.eval_control_steps = eval_steps;
+    rec.wall_seconds = wall;
+    ++done_here;
     commit(rec);
+    // policy.json: the controller that gave the best design its (current) score.
+    if (fresh[static_cast<size_t>(out.best)]) write_policy(dir / "policy.json");
+    write_outputs(slots);
+    if (o.progress) {
+      const CodesignRecord& b = out.history[static_cast<size_t>(out.best)];
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+      std::string line = fmt::format(
+          "design {}/{}  steps {}+{}  return {:.3f} ± {:.3f} (success {:.2f}, speed {:.4f} m/s)", round + 1,
+          o.designs, st.control_steps, eval_steps, rec.score, rec.score_se, rec.eval.success_rate, rec.eval.speed);
+      for (const auto& [r, score] : rec.refreshed) line += fmt::format("  centre r{} now {:.3f}", r, score);
+      line += fmt::format("  best {:.3f} at ({}) deg", latest[static_cast<size_t>(out.best)],
+                          degrees_text(b.orientation));
+      if (method && std::isfinite(out.history.back().region_length))
+        line += fmt::format("  tr {:.3g} deg", rad_to_deg(out.history.back().region_length));
+      // ETA by PPO iterations still to run (round 0 carries the warm-up).
+      const double per_iteration = elapsed / static_cast<double>(iterations_here);
+      line += fmt::format("  wall {:.0f} s  ETA {:.0f} s", wall,
+                          per_iteration * (o.designs - round - 1) * o.ppo_iterations_per_design);
+      o.progress(line);
+    }
   }
   out.finished = static_cast<int>(out.history.size()) >= o.designs;
   return out;
@@ -204,11 +276,17 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
 
 std::string codesign_history_csv(const Project& p, const std::vector<CodesignRecord>& history) {
   std::string out = "iteration" + link_degree_header(p) +
-                    ",score,best_score,tr_length,success_rate,speed_m_s,targets_reached,control_steps,wall_seconds\n";
-  for (const CodesignRecord& r : history)
-    out += fmt::format("{}{},{},{},{},{},{},{},{},{:.3f}\n", r.round, degree_cells(r.orientation), csv_number(r.score),
-                       csv_number(r.best_score), csv_number(r.region_length), csv_number(r.eval.success_rate),
-                       csv_number(r.eval.speed), r.eval.targets_reached, r.control_steps, r.wall_seconds);
+                    ",score,score_se,centre,centre_score,best_score,tr_side_deg,success_rate,speed_m_s,targets_reached,"
+                    "control_steps,eval_control_steps,wall_seconds\n";
+  for (const CodesignRecord& r : history) {
+    // The last incumbent re-scored this round (empty when none was).
+    const std::string centre = r.refreshed.empty() ? "," : fmt::format("{},{}", r.refreshed.back().first,
+                                                                       csv_number(r.refreshed.back().second));
+    out += fmt::format("{}{},{},{},{},{},{},{},{},{},{},{},{:.3f}\n", r.round, degree_cells(r.orientation),
+                       csv_number(r.score), csv_number(r.score_se), centre, csv_number(r.best_score),
+                       csv_number(rad_to_deg(r.region_length)), csv_number(r.eval.success_rate), csv_number(r.eval.speed),
+                       r.eval.targets_reached, r.control_steps, r.eval_control_steps, r.wall_seconds);
+  }
   return out;
 }
 

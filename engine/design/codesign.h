@@ -27,6 +27,7 @@
 
 #include <functional>
 #include <memory>
+#include <utility>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -61,16 +62,21 @@ struct CodesignRecord {
   int round = 0;
   std::vector<double> orientation;  // rad, every link
   double score = 0.0;               // mean evaluation return
+  double score_se = 0.0;            // its standard error over the episodes
   NavSummary eval;
-  double best_score = 0.0;
-  double region_length = 0.0;       // NaN without a trust region
+  // Earlier rounds' designs (the incumbent) re-scored this round by the
+  // controller that scored this one: (round, mean evaluation return).
+  std::vector<std::pair<int, double>> refreshed;
+  double best_score = 0.0;          // the incumbent's latest score after this round
+  double region_length = 0.0;       // trust region side [rad]; NaN without one
   long long control_steps = 0;      // cumulative, training
+  long long eval_control_steps = 0; // cumulative, scoring (new designs and re-scored incumbents)
   double wall_seconds = 0.0;        // cumulative
 };
 
 struct CodesignResult {
   std::vector<CodesignRecord> history;
-  int best = 0;
+  int best = 0;  // the incumbent at the end: the best latest score
   bool finished = false;
 };
 
@@ -79,8 +85,9 @@ using DesignEnvFactory = std::function<std::unique_ptr<Environment>(const std::v
 CodesignResult run_codesign(const Project& project, const DesignEnvFactory& make_env, const CodesignOptions& options);
 
 // design_history.csv of a co-design run: iteration, <link>_deg..., score,
-// best_score, tr_length, success_rate, speed_m_s, targets_reached,
-// control_steps, wall_seconds.
+// score_se, centre (the round re-scored), centre_score, best_score,
+// tr_side_deg, success_rate, speed_m_s, targets_reached, control_steps,
+// eval_control_steps, wall_seconds.
 std::string codesign_history_csv(const Project& project, const std::vector<CodesignRecord>& history);
 
 }  // namespace squama

@@ -24,7 +24,7 @@ class DesignMethod {
   virtual std::vector<DesignVector> propose(int count, Rng& rng) = 0;
   // Scores of designs (proposed or not; e.g. the project's own design first).
   virtual void observe(const std::vector<DesignVector>& designs, const std::vector<double>& scores) = 0;
-  // The trust region's side length (NaN for methods without one) and the
+  // The trust region's side [rad] (NaN for methods without one) and the
   // number of restarts so far, for the design history.
   virtual double region_length() const { return std::numeric_limits<double>::quiet_NaN(); }
   virtual int restarts() const { return 0; }

@@ -17,9 +17,24 @@ struct Data {
   std::vector<DesignVector> X;
   std::vector<double> y;
 
+  // A design told again replaces its earlier score: co-design refreshes the
+  // incumbent's score with the current controller.
   void add(const std::vector<DesignVector>& d, const std::vector<double>& s) {
-    X.insert(X.end(), d.begin(), d.end());
-    y.insert(y.end(), s.begin(), s.end());
+    for (size_t i = 0; i < d.size(); ++i) {
+      const auto it = std::find(X.begin(), X.end(), d[i]);
+      if (it != X.end()) {
+        y[static_cast<size_t>(it - X.begin())] = s[i];
+      } else {
+        X.push_back(d[i]);
+        y.push_back(s[i]);
+      }
+    }
+  }
+  bool contains(const DesignVector& d) const { return std::find(X.begin(), X.end(), d) != X.end(); }
+  // Index of the best score (-1 when empty).
+  Eigen::Index best() const {
+    if (y.empty()) return -1;
+    return static_cast<Eigen::Index>(std::max_element(y.begin(), y.end()) - y.begin());
   }
   Eigen::MatrixXd matrix() const {
     Eigen::MatrixXd M(static_cast<Eigen::Index>(X.size()), X.empty() ? 0 : static_cast<Eigen::Index>(X[0].size()));
@@ -60,8 +75,8 @@ class TrustRegionMethod final : public DesignMethod {
 
   std::vector<DesignVector> propose(int count, Rng& rng) override {
     if (local_ && data_.X.size() < 2) {  // too little for a GP: uniform in the region around the best
-      const Eigen::MatrixXd C =
-          region_candidates(best_design(), region_sides(state_.length, std::vector<double>(dims_, 1.0)), count, rng);
+      const Eigen::MatrixXd C = region_candidates(
+          best_design(), region_sides(state_.length, std::vector<double>(dims_, 1.0), settings_.side_max), count, rng);
       std::vector<DesignVector> out;
       for (Eigen::Index r = 0; r < C.rows(); ++r) out.push_back(row(C, r));
       return out;
@@ -69,13 +84,10 @@ class TrustRegionMethod final : public DesignMethod {
     if (!local_ && !drawn_) init_.draw(2 * dims_, dims_, rng), drawn_ = true;
     if (!local_ && static_cast<int>(data_.X.size()) < 2 * dims_ && !init_.pending.empty()) return init_.take(count);
     PeriodicGp gp(data_.matrix(), data_.scores(), rng);
-    // Centre: the observed design with the best posterior mean (scores are noisy).
-    Eigen::VectorXd mean;
-    gp.predict(data_.matrix(), mean);
-    Eigen::Index best = 0;
-    mean.maxCoeff(&best);
-    const std::vector<double> sides = region_sides(state_.length, gp.lengthscales());
-    const Eigen::MatrixXd C = region_candidates(data_.X[static_cast<size_t>(best)], sides, settings_.candidates, rng);
+    // Centre: the best design observed (paper Sec. 5; in co-design its score
+    // is refreshed by the current controller every round).
+    const std::vector<double> sides = region_sides(state_.length, gp.lengthscales(), settings_.side_max);
+    const Eigen::MatrixXd C = region_candidates(best_design(), sides, settings_.candidates, rng);
     std::vector<DesignVector> out;
     std::vector<bool> taken(static_cast<size_t>(C.rows()), false);
     const Eigen::MatrixXd F = gp.samples(C, count, rng);
@@ -91,11 +103,25 @@ class TrustRegionMethod final : public DesignMethod {
   }
 
   void observe(const std::vector<DesignVector>& d, const std::vector<double>& s) override {
-    for (size_t i = 0; i < d.size(); ++i)
-      if (best_.empty() || s[i] > best_score_) best_ = d[i], best_score_ = s[i];
     const bool initial = !local_ && static_cast<int>(data_.X.size()) < 2 * dims_;
-    data_.add(d, s);
-    const double round_best = *std::max_element(s.begin(), s.end());
+    // Designs told again (refreshed scores) first: they set the incumbent the
+    // new designs are compared with, by the same controller.
+    std::vector<DesignVector> fresh;
+    std::vector<double> fresh_scores;
+    for (size_t i = 0; i < d.size(); ++i) {
+      if (data_.contains(d[i])) {
+        data_.add({d[i]}, {s[i]});
+      } else {
+        fresh.push_back(d[i]);
+        fresh_scores.push_back(s[i]);
+      }
+    }
+    if (const Eigen::Index b = data_.best(); b >= 0) state_.best = data_.y[static_cast<size_t>(b)];
+    data_.add(fresh, fresh_scores);
+    if (const Eigen::Index b = data_.best(); b >= 0)
+      best_ = data_.X[static_cast<size_t>(b)], best_score_ = data_.y[static_cast<size_t>(b)];
+    if (fresh.empty()) return;
+    const double round_best = *std::max_element(fresh_scores.begin(), fresh_scores.end());
     if (initial) {
       state_.best = std::max(state_.best, round_best);
       return;
@@ -112,7 +138,7 @@ class TrustRegionMethod final : public DesignMethod {
  private:
   void restart() {
     state_ = TrustRegionState{};
-    state_.length = settings_.length_init;
+    state_.length = settings_.side_init;
     data_ = Data{};
     drawn_ = false;
     if (local_ && !best_.empty()) {  // keep the best design: the region restarts around it
@@ -122,10 +148,7 @@ class TrustRegionMethod final : public DesignMethod {
   }
 
   DesignVector best_design() const {
-    if (!data_.X.empty()) {
-      const auto it = std::max_element(data_.y.begin(), data_.y.end());
-      return data_.X[static_cast<size_t>(it - data_.y.begin())];
-    }
+    if (const Eigen::Index b = data_.best(); b >= 0) return data_.X[static_cast<size_t>(b)];
     return best_.empty() ? DesignVector(static_cast<size_t>(dims_), 0.0) : best_;
   }
 

@@ -18,18 +18,9 @@ class OpenLoopObjective final : public DesignObjective {
 
   std::optional<double> score(const std::vector<double>& orientation) override {
     const Project& p = model_->project();
-    sim_.set_orientations(orientation);
+    sim_.reset(orientation);  // every evaluation starts from the project's initial state
     try {
-      const RunSummary s = run_open_loop(sim_, p.sim.duration, 0.0).summary;
-      switch (p.task.objective) {
-        case Objective::forward_distance: return s.forward_distance;
-        case Objective::turning: return -s.heading_dot;
-        case Objective::rotation: return rad_to_deg(std::abs(s.heading_change));
-        case Objective::displacement: {
-          const Vec2 d = s.final_com - s.initial_com;
-          return d.x * std::cos(p.task.direction) + d.y * std::sin(p.task.direction);
-        }
-      }
+      return objective_score(p, run_open_loop(sim_, p.sim.duration, 0.0).summary);
     } catch (const SimulationDiverged&) {
     }
     return std::nullopt;
@@ -41,6 +32,19 @@ class OpenLoopObjective final : public DesignObjective {
 };
 
 }  // namespace
+
+double objective_score(const Project& p, const RunSummary& s) {
+  switch (p.task.objective) {
+    case Objective::forward_distance: return s.forward_distance;
+    case Objective::turning: return -s.heading_dot;
+    case Objective::rotation: return rad_to_deg(std::abs(s.heading_change));
+    case Objective::displacement: {
+      const Vec2 d = s.final_com - s.initial_com;
+      return d.x * std::cos(p.task.direction) + d.y * std::sin(p.task.direction);
+    }
+  }
+  return s.forward_distance;
+}
 
 ObjectiveFactory open_loop_objective(const Project& p, const ScaleLibrary& scales) {
   if (p.task.type != TaskType::open_loop)

@@ -23,8 +23,11 @@ class DesignObjective {
 
 using ObjectiveFactory = std::function<std::unique_ptr<DesignObjective>()>;
 
+struct RunSummary;
+
 // Frozen control (paper Sec. 8.2 "Turning"): the project's open-loop gait for
-// simulation.duration, scored by [task] objective:
+// simulation.duration from the project's initial state (Simulator::reset:
+// a score is a function of the design alone), scored by [task] objective:
 //   forward_distance  COM displacement along the initial heading [m]
 //   turning           -cos(heading change): 1 for a half turn, -1 for none
 //                     (the paper's dot-product objective; it cannot tell a
@@ -33,6 +36,10 @@ using ObjectiveFactory = std::function<std::unique_ptr<DesignObjective>()>;
 //   displacement      COM displacement along direction_deg [m]
 // Throws UserError naming the project file when its task is not open_loop.
 ObjectiveFactory open_loop_objective(const Project& project, const ScaleLibrary& scales);
+
+// The [task] objective of a finished open-loop run (what score() returns;
+// `squama simulate` writes it into summary.json).
+double objective_score(const Project& project, const RunSummary& summary);
 
 // The objective's name and unit for tables ("turning", "-cos(heading change)").
 std::string objective_label(const Project& project);

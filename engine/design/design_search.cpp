@@ -145,7 +145,9 @@ class Search {
   }
 
   void run_method() {
-    std::unique_ptr<DesignMethod> method = make_design_method(method_name_, free_.size(), o_.settings);
+    OptimizerSettings settings = o_.settings;
+    settings.trust_region = with_defaults(settings.trust_region, search_region_defaults());
+    std::unique_ptr<DesignMethod> method = make_design_method(method_name_, free_.size(), settings);
     Rng rng(o_.seed, 0x5EED);
     std::vector<double> walls;
     {  // evaluation 0: the project's own design
@@ -282,6 +284,7 @@ class Search {
     const DesignRecord& b = result_.history[static_cast<size_t>(result_.best)];
     nlohmann::json best;
     best["orientation_deg"] = to_degrees(b.orientation);
+    best["orientation_rad"] = b.orientation;  // exact: `simulate --design` reproduces the score bit for bit
     best["score"] = b.diverged ? nlohmann::json(nullptr) : nlohmann::json(b.score);
     best["objective"] = o_.score_name;
     best["evaluation"] = b.evaluation;
@@ -312,7 +315,7 @@ class Search {
     std::string line = fmt::format("round {}  eval {}/{}  score {}  best {:.4g} at ({}) deg", last.round, n,
                                    o_.evaluations, last.diverged ? "diverged" : fmt::format("{:.4g}", last.score),
                                    b.score, degrees_text(b.orientation));
-    if (std::isfinite(last.region_length)) line += fmt::format("  tr {:.3g}", last.region_length);
+    if (std::isfinite(last.region_length)) line += fmt::format("  tr {:.3g} deg", rad_to_deg(last.region_length));
     line += fmt::format("  wall {:.0f} s  ETA {:.0f} s", elapsed, eta);
     o_.progress(line);
   }
@@ -342,10 +345,10 @@ DesignSearchResult run_design_search(const Project& p, const ObjectiveFactory& m
 
 std::string design_history_csv(const Project& p, const std::vector<DesignRecord>& history) {
   std::string out = "iteration,evaluation,restart" + link_degree_header(p) +
-                    ",score,best_score,tr_length,diverged,control_steps,wall_seconds\n";
+                    ",score,best_score,tr_side_deg,diverged,control_steps,wall_seconds\n";
   for (const DesignRecord& r : history)
     out += fmt::format("{},{},{}{},{},{},{},{},{},{:.3f}\n", r.round, r.evaluation, r.restart, degree_cells(r.orientation),
-                       csv_number(r.score), csv_number(r.best_score), csv_number(r.region_length), r.diverged ? 1 : 0,
+                       csv_number(r.score), csv_number(r.best_score), csv_number(rad_to_deg(r.region_length)), r.diverged ? 1 : 0,
                        r.control_steps, r.wall_seconds);
   return out;
 }

@@ -45,7 +45,7 @@ struct DesignRecord {
   double score = 0.0;               // NaN when diverged
   bool diverged = false;
   double best_score = 0.0;          // best so far
-  double region_length = 0.0;       // trust region side after this round (NaN without one)
+  double region_length = 0.0;       // trust region side [rad] after this round (NaN without one)
   long control_steps = 0;           // cumulative
   double wall_seconds = 0.0;        // cumulative
 };
@@ -60,7 +60,7 @@ DesignSearchResult run_design_search(const Project& project, const ObjectiveFact
                                      const DesignSearchOptions& options);
 
 // design_history.csv: iteration, evaluation, restart, <link>_deg..., score,
-// best_score, tr_length, diverged, control_steps, wall_seconds
+// best_score, tr_side_deg, diverged, control_steps, wall_seconds
 // (iteration = round: the design history view plots over it).
 std::string design_history_csv(const Project& project, const std::vector<DesignRecord>& history);
 

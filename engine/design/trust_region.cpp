@@ -8,6 +8,30 @@
 
 namespace squama {
 
+TrustRegionSettings search_region_defaults() {
+  TrustRegionSettings s;
+  s.side_init = 0.8 * 2.0 * kPi;
+  s.side_min = 2.0 * kPi / 128.0;
+  s.side_max = 1.6 * 2.0 * kPi;
+  return s;
+}
+
+TrustRegionSettings codesign_region_defaults() {
+  TrustRegionSettings s;
+  s.side_init = deg_to_rad(30.0);
+  s.side_min = 2.0 * kPi / 128.0;
+  s.side_max = deg_to_rad(90.0);
+  return s;
+}
+
+TrustRegionSettings with_defaults(const TrustRegionSettings& given, const TrustRegionSettings& defaults) {
+  TrustRegionSettings s = given;
+  if (s.side_init <= 0) s.side_init = defaults.side_init;
+  if (s.side_min <= 0) s.side_min = std::min(defaults.side_min, s.side_init);
+  if (s.side_max <= 0) s.side_max = std::max(defaults.side_max, s.side_init);
+  return s;
+}
+
 int failure_tolerance(const TrustRegionSettings& s, int dims) {
   return s.failure_tolerance > 0 ? s.failure_tolerance : std::max(4, dims);
 }
@@ -22,22 +46,23 @@ bool update_trust_region(TrustRegionState& st, const TrustRegionSettings& s, int
     st.successes = 0;
   }
   if (st.successes >= s.success_tolerance) {
-    st.length = std::min(2.0 * st.length, s.length_max);
+    st.length = std::min(2.0 * st.length, s.side_max);
     st.successes = 0;
   } else if (st.failures >= failure_tolerance(s, dims)) {
     st.length *= 0.5;
     st.failures = 0;
   }
   st.best = std::max(st.best, round_best);
-  return st.length < s.length_min;
+  return st.length < s.side_min;
 }
 
-std::vector<double> region_sides(double length, const std::vector<double>& ls) {
+std::vector<double> region_sides(double length, const std::vector<double>& ls, double side_max) {
   double log_mean = 0.0;
   for (double l : ls) log_mean += std::log(l);
   log_mean /= static_cast<double>(std::max<size_t>(ls.size(), 1));
   std::vector<double> sides;
-  for (double l : ls) sides.push_back(std::min(length * l / std::exp(log_mean), 1.0));
+  const double cap = std::min(side_max, 2.0 * kPi);
+  for (double l : ls) sides.push_back(std::min(length * l / std::exp(log_mean), cap));
   return sides;
 }
 
@@ -46,7 +71,7 @@ Eigen::MatrixXd region_candidates(const std::vector<double>& centre, const std::
   const int k = static_cast<int>(centre.size());
   Eigen::MatrixXd X(count, k);
   for (int c = 0; c < count; ++c)
-    for (int i = 0; i < k; ++i) X(c, i) = wrap_two_pi(centre[i] + 2.0 * kPi * sides[i] * (rng.uniform() - 0.5));
+    for (int i = 0; i < k; ++i) X(c, i) = wrap_two_pi(centre[i] + sides[i] * (rng.uniform() - 0.5));
   return X;
 }
 

@@ -1,6 +1,9 @@
 // A design file: the scale orientation of every link, as JSON
 //   {"orientation_deg": [d_0, d_1, ...]}   one finite number per link, in link order.
 // Other keys (e.g. an optimizer's "objective" or "iteration") are allowed and ignored.
+// "orientation_rad" (optional, written by squama) holds the same design in
+// exact radians, as evaluated: when present it is used (it must agree with
+// orientation_deg to 1e-6 deg), so a recorded score reproduces bit for bit.
 #pragma once
 
 #include <string>

@@ -294,12 +294,25 @@ void read_optimizer(TomlTable& root, Project& p) {
                                    o.nlopt_algorithm);
   if (auto tr = t->subtable("trust_region")) {
     TrustRegionSettings& s = o.trust_region;
-    s.length_init = tr->positive_or("length_init", s.length_init);
-    s.length_min = tr->positive_or("length_min", s.length_min);
-    s.length_max = tr->positive_or("length_max", s.length_max);
-    if (!(s.length_min <= s.length_init && s.length_init <= s.length_max))
-      tr->fail_table(fmt::format("need length_min <= length_init <= length_max (got {}, {}, {})",
-                                 s.length_min, s.length_init, s.length_max));
+    // Degrees at the edge, radians inside; 0 (unset) = the command's default.
+    double* sides[] = {&s.side_init, &s.side_min, &s.side_max};
+    const char* names[] = {"side_init_deg", "side_min_deg", "side_max_deg"};
+    for (int k = 0; k < 3; ++k) {
+      const double deg = tr->positive_or(names[k], 0.0);
+      if (deg > 720.0) tr->fail(names[k], fmt::format("must be at most 720 deg (got {})", deg));
+      *sides[k] = deg_to_rad(deg);
+    }
+    auto order = [&](int a, int b) {
+      if (*sides[a] > 0 && *sides[b] > 0 && *sides[a] > *sides[b])
+        tr->fail_table(fmt::format("need {} <= {} (got {} and {} deg)", names[a], names[b], rad_to_deg(*sides[a]),
+                                   rad_to_deg(*sides[b])));
+    };
+    order(1, 0);
+    order(0, 2);
+    order(1, 2);
+    for (const char* old : {"length_init", "length_min", "length_max"})
+      if (tr->has(old))
+        tr->fail(old, "was replaced by side_init_deg, side_min_deg and side_max_deg (the region's sides in degrees)");
     long long st = tr->integer_or("success_tolerance", s.success_tolerance);
     long long ft = tr->integer_or("failure_tolerance", s.failure_tolerance);
     long long cand = tr->integer_or("candidates", s.candidates);

@@ -146,9 +146,9 @@ void write_optimizer(Out& o, const Project& p) {
   o.str("nlopt_algorithm", s.nlopt_algorithm);
   const TrustRegionSettings& tr = s.trust_region;
   o.section("[optimizer.trust_region]");
-  o.num("length_init", tr.length_init);
-  o.num("length_min", tr.length_min);
-  o.num("length_max", tr.length_max);
+  if (tr.side_init > 0) o.num("side_init_deg", rad_to_deg(tr.side_init));
+  if (tr.side_min > 0) o.num("side_min_deg", rad_to_deg(tr.side_min));
+  if (tr.side_max > 0) o.num("side_max_deg", rad_to_deg(tr.side_max));
   o.integer("success_tolerance", tr.success_tolerance);
   o.integer("failure_tolerance", tr.failure_tolerance);
   o.integer("candidates", tr.candidates);

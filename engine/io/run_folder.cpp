@@ -51,7 +51,8 @@ std::vector<int> orientation_columns(const CsvTable& t) {
   std::vector<int> out;
   for (int c = 0; c < static_cast<int>(t.columns.size()); ++c) {
     const std::string& n = t.columns[c];
-    if (n.size() > 4 && n.compare(n.size() - 4, 4, "_deg") == 0) out.push_back(c);
+    // Link orientations: every *_deg column but the trust region's side.
+    if (n.size() > 4 && n.compare(n.size() - 4, 4, "_deg") == 0 && n != "tr_side_deg") out.push_back(c);
   }
   return out;
 }

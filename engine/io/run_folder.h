@@ -2,7 +2,7 @@
 // Every file is optional:
 //   project.toml         the project as run
 //   curves.csv           learning curves; first column = x (control steps or iteration)
-//   design_history.csv   iteration, score, <link>_deg..., tr_length (trust-region side)
+//   design_history.csv   iteration, score, <link>_deg..., tr_side_deg (trust-region side)
 //   summary.json, eval.json
 // A file that cannot be read keeps its last good content and reports why;
 // a CSV's unfinished last line (no newline yet) is ignored.

@@ -98,6 +98,7 @@ void restore_checkpoint(const std::string& file, const json& doc, const PpoConfi
     read_vec(file, doc.at("adam").at("v"), "adam.v", s.adam.v);
     s.adam.t = doc["adam"].at("t").get<long>();
     read_rms(file, doc.at("obs_rms"), "obs_rms", s.obs_norm.stats);
+    s.obs_norm.pin_fixed();
     read_rms(file, doc.at("return_rms"), "return_rms", s.rewards.stats);
     s.shuffle_rng.set_state(doc.at("rng").at("shuffle").get<Rng::State>());
     const json& envs = doc["rng"].at("envs");

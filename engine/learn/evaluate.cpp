@@ -1,6 +1,7 @@
 #include "engine/learn/evaluate.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 namespace squama {
@@ -26,6 +27,16 @@ ActionRule random_actions(int actions, std::uint64_t seed) {
   };
 }
 
+double Evaluation::return_standard_error() const {
+  const size_t n = returns.size();
+  if (n < 2) return 0.0;
+  double mean = 0.0, ss = 0.0;
+  for (double r : returns) mean += r;
+  mean /= static_cast<double>(n);
+  for (double r : returns) ss += (r - mean) * (r - mean);
+  return std::sqrt(ss / static_cast<double>(n - 1) / static_cast<double>(n));
+}
+
 Evaluation evaluate(Environment& env, const ActionRule& rule, int episodes, std::uint64_t seed,
                     const StepObserver& observer) {
   Evaluation out;
@@ -40,6 +51,7 @@ Evaluation evaluate(Environment& env, const ActionRule& rule, int episodes, std:
       std::fill(action.begin(), action.end(), 0.0);
       rule(obs.data(), action.data());
       const StepResult r = env.step(action.data(), rng);
+      ++out.control_steps;
       total += r.reward;
       if (observer) observer(k, t, env);
       if (r.done()) break;

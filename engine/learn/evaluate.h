@@ -29,6 +29,9 @@ struct Evaluation {
   NavSummary summary;
   std::vector<NavMetrics> episodes;
   std::vector<double> returns;
+  long long control_steps = 0;  // simulated, over all episodes
+  // Standard error of the mean return (sample std / sqrt(episodes); 0 for one episode).
+  double return_standard_error() const;
 };
 
 Evaluation evaluate(Environment& env, const ActionRule& rule, int episodes, std::uint64_t seed,

@@ -65,6 +65,13 @@ void read_layers(const json& layers, const MlpLayout& m, double* p) {
   }
 }
 
+// Per entry 1 = passed through unscaled (the design inputs), 0 = normalized.
+std::vector<int> fixed_mask(const ObsNormalizer& n) {
+  std::vector<int> out(static_cast<size_t>(n.stats.mean.size()), 0);
+  for (int i = 0; i < n.stats.mean.size(); ++i) out[static_cast<size_t>(i)] = n.is_fixed(i) ? 1 : 0;
+  return out;
+}
+
 }  // namespace
 
 json policy_json(const ActorCritic& ac, const ObsNormalizer& n, const ActionScaling& action,
@@ -77,6 +84,7 @@ json policy_json(const ActorCritic& ac, const ObsNormalizer& n, const ActionScal
             {"var", std::vector<double>(s.var.data(), s.var.data() + s.var.size())},
             {"clip", n.clip},
             {"epsilon", n.epsilon},
+            {"fixed", fixed_mask(n)},
             {"count", s.count}}},
           {"observation_layout", observation_layout},
           {"layers", layers_json(ac.actor, ac.p())},
@@ -116,6 +124,17 @@ Policy read_policy_json(const std::string& file, const json& doc) {
     out.obs_norm.stats.count = obs.value("count", 1.0);
     out.obs_norm.clip = obs.at("clip").get<double>();
     out.obs_norm.epsilon = obs.value("epsilon", 1e-8);
+    if (obs.contains("fixed")) {
+      const json& f = obs["fixed"];
+      if (!f.is_array() || int(f.size()) != no)
+        throw_user_error(file, 0, "observation.fixed", fmt::format("must be an array of {} values 0 or 1", no));
+      out.obs_norm.fixed.assign(static_cast<size_t>(no), 0);
+      for (int i = 0; i < no; ++i) {
+        if (!f[i].is_number_integer() || (f[i].get<int>() != 0 && f[i].get<int>() != 1))
+          throw_user_error(file, 0, fmt::format("observation.fixed[{}]", i), "must be 0 or 1");
+        out.obs_norm.fixed[static_cast<size_t>(i)] = static_cast<unsigned char>(f[i].get<int>());
+      }
+    }
     out.action.scale = doc.at("action").at("scale").get<std::vector<double>>();
     out.action.offset = doc.at("action").at("offset").get<std::vector<double>>();
     if (int(out.action.scale.size()) != out.ac.actions() ||

@@ -8,7 +8,7 @@
 
 namespace squama {
 
-PpoState make_ppo_state(const PpoConfig& cfg, int observations, int actions) {
+PpoState make_ppo_state(const PpoConfig& cfg, int observations, int actions, int design_inputs) {
   PpoState s;
   s.ac = make_actor_critic(observations, actions, cfg.hidden);
   s.shuffle_rng = Rng(cfg.seed, 1ULL << 32);
@@ -17,6 +17,7 @@ PpoState make_ppo_state(const PpoConfig& cfg, int observations, int actions) {
   s.adam = make_adam(int(s.ac.params.size()));
   s.obs_norm.stats = RunningMeanStd(observations);
   s.obs_norm.clip = cfg.obs_clip;
+  s.obs_norm.fix_leading(design_inputs);
   s.rewards.gamma = cfg.gamma;
   s.rewards.clip = cfg.reward_clip;
   return s;
@@ -53,7 +54,7 @@ IterationStats ppo_iteration(PpoState& st, std::vector<EnvSlot>& slots, const Pp
   collect_rollout(slots, st.ac, st.obs_norm, st.rewards, {cfg.steps_per_env, workers, cfg.gamma},
                   b);
   const int n = b.envs * b.steps;
-  st.obs_norm.stats.update(b.raw_obs);
+  st.obs_norm.update(b.raw_obs);
   st.rewards.stats.update(b.raw_return.transpose());
 
   b.advantage.resize(n);

@@ -24,7 +24,9 @@ struct PpoState {
 };
 
 // Networks initialized from stream (seed, 0); shuffles from stream (seed, 1 << 32).
-PpoState make_ppo_state(const PpoConfig& cfg, int observations, int actions);
+// The first `design_inputs` observation entries get a fixed scaling
+// (Environment::design_inputs, ObsNormalizer).
+PpoState make_ppo_state(const PpoConfig& cfg, int observations, int actions, int design_inputs = 0);
 
 struct IterationStats {
   NavSummary nav;     // over the episodes completed in the rollout

@@ -19,7 +19,23 @@ void RunningMeanStd::update(const Eigen::Ref<const Eigen::MatrixXd>& batch) {
 
 void ObsNormalizer::apply(const double* x, double* out) const {
   for (int i = 0; i < stats.mean.size(); ++i)
-    out[i] = std::clamp((x[i] - stats.mean[i]) / std::sqrt(stats.var[i] + epsilon), -clip, clip);
+    out[i] = is_fixed(i) ? x[i] : std::clamp((x[i] - stats.mean[i]) / std::sqrt(stats.var[i] + epsilon), -clip, clip);
+}
+
+void ObsNormalizer::update(const Eigen::Ref<const Eigen::MatrixXd>& batch) {
+  stats.update(batch);
+  pin_fixed();
+}
+
+void ObsNormalizer::pin_fixed() {
+  for (int i = 0; i < stats.mean.size(); ++i)
+    if (is_fixed(i)) stats.mean[i] = 0.0, stats.var[i] = 1.0;
+}
+
+void ObsNormalizer::fix_leading(int count) {
+  fixed.assign(static_cast<size_t>(stats.mean.size()), 0);
+  for (int i = 0; i < std::min<int>(count, static_cast<int>(stats.mean.size())); ++i) fixed[static_cast<size_t>(i)] = 1;
+  pin_fixed();
 }
 
 double RewardScaler::scale(double reward) const {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <vector>
 
 namespace squama {
 
@@ -19,12 +20,27 @@ struct RunningMeanStd {
   void update(const Eigen::Ref<const Eigen::MatrixXd>& batch);
 };
 
+// Entries marked `fixed` (the design inputs cos d_i, sin d_i of a shared
+// co-design controller) have a fixed scaling: they pass through unchanged and
+// their statistics stay at mean 0, variance 1 whatever the data. Running
+// statistics of an input that is constant on one design would collapse to
+// ~1e-9 and turn a design 10 deg away into +-clip.
 struct ObsNormalizer {
   RunningMeanStd stats;
   double clip = 10.0;
   double epsilon = 1e-8;
-  // out = clip((x - mean) / sqrt(var + epsilon), -clip, clip)
+  std::vector<unsigned char> fixed;  // per entry, 1 = fixed scaling; empty = none
+  // out = clip((x - mean) / sqrt(var + epsilon), -clip, clip); out = x where fixed
   void apply(const double* x, double* out) const;
+  // Merges a batch (one column per sample) into the statistics of the entries
+  // that are not fixed.
+  void update(const Eigen::Ref<const Eigen::MatrixXd>& batch);
+  // Marks the first `count` entries fixed.
+  void fix_leading(int count);
+  // Puts the fixed entries' statistics back to mean 0, variance 1 (after
+  // statistics were read from a file).
+  void pin_fixed();
+  bool is_fixed(int i) const { return i < static_cast<int>(fixed.size()) && fixed[static_cast<size_t>(i)] != 0; }
 };
 
 struct RewardScaler {

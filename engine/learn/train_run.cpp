@@ -16,7 +16,8 @@ TrainRunResult train_run(const PpoConfig& cfg,
   namespace fs = std::filesystem;
   std::vector<EnvSlot> slots = make_env_slots(cfg.envs, cfg.seed, make_env);
   TrainRunResult out{
-      make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size()), {}, {}};
+      make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size(),
+                     slots[0].env->design_inputs()), {}, {}};
   PpoState& st = out.state;
   double wall = 0.0;
   const fs::path dir(opt.out_dir);

@@ -127,10 +127,13 @@ struct Task {
   SQUAMA_DEFAULT_EQUALITY(Task);
 };
 
+// Sides of the trust region [rad] on the circle of each free link's
+// orientation ([optimizer.trust_region] side_*_deg); 0 = the command's
+// default (design/trust_region.h: search_region_defaults, codesign_region_defaults).
 struct TrustRegionSettings {
-  double length_init = 0.8;
-  double length_min = 1.0 / 128.0;
-  double length_max = 1.6;
+  double side_init = 0.0;
+  double side_min = 0.0;
+  double side_max = 0.0;
   int success_tolerance = 3;
   int failure_tolerance = 0;  // 0 = max(4, number of free links)
   int candidates = 1000;

@@ -51,7 +51,7 @@ Scene design_history_scene(const CsvTable& t, const std::string& title) {
   };
   std::vector<Chart> charts = {{"orientation (deg)", orientation_columns(t)},
                                {"score", {t.column("score")}},
-                               {"trust-region side length", {t.column("tr_length")}}};
+                               {"trust-region side [deg]", {t.column("tr_side_deg")}}};
   Scene out;
   out.title = title.empty() ? t.file : title;
   int placed = 0;
@@ -63,7 +63,7 @@ Scene design_history_scene(const CsvTable& t, const std::string& title) {
     ++placed;
   }
   if (placed == 0)
-    throw UserError(t.file + ": no design history to plot (expected columns iteration, score, <link>_deg..., tr_length)");
+    throw UserError(t.file + ": no design history to plot (expected columns iteration, score, <link>_deg..., tr_side_deg)");
   return out;
 }
 

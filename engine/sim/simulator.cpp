@@ -52,19 +52,30 @@ Simulator::Simulator(const SimModel& model) : model_(&model), s_(std::make_uniqu
   for (SimTK::UIndex k : m.joint_u) s_->joint_u.push_back(k);
   s_->lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m.nu);
   s_->joint_world.resize(model.joint_count());
-  m.friction->set_orientations(s_->state, model.project().design.orientation);
-  reset();
+  reset(model.project().design.orientation);
 }
 
 Simulator::~Simulator() = default;
 
 double Simulator::time() const { return s_->state.getTime(); }
 
-void Simulator::reset() {
+void Simulator::reset(const std::vector<double>& orientation) {
   const SimModelImpl& m = model_->impl();
   const Project& p = model_->project();
   const Topology& topo = model_->topology();
+  if (static_cast<int>(orientation.size()) != model_->link_count())
+    throw UserError(fmt::format("{}: a design needs one orientation per link ({}), got {}", p.source_file,
+                                model_->link_count(), orientation.size()));
+  for (size_t i = 0; i < orientation.size(); ++i)
+    if (!std::isfinite(orientation[i]))
+      throw UserError(fmt::format("{}: orientation of link '{}' is not finite ({})", p.source_file, p.links[i].name,
+                                  orientation[i]));
+  orientation_ = orientation;
+  // A fresh state: no cache entry, discrete variable or time of the last run
+  // is carried over (the orientation is set before anything is realized).
+  s_->state = m.system.getDefaultState();
   SimTK::State& st = s_->state;
+  m.friction->set_orientations(st, orientation_);
   st.setTime(0.0);
   std::vector<LinkPose> pose = rest_poses(p, topo);
   SimTK::Vector& q = st.updQ();
@@ -93,11 +104,6 @@ void Simulator::reset() {
     servo[model_->joint_count() + j] = 0.0;
   }
   steps_ = 0;
-}
-
-void Simulator::set_orientations(const std::vector<double>& orientation) {
-  SQUAMA_ASSERT(static_cast<int>(orientation.size()) == model_->link_count(), "one orientation per link");
-  model_->impl().friction->set_orientations(s_->state, orientation);
 }
 
 void Simulator::set_targets(const std::vector<double>& targets) {

@@ -26,12 +26,18 @@ class Simulator {
 
   const SimModel& model() const { return *model_; }
 
-  // Back to the project's initial state (rest joint angles, initial pose and
-  // velocities), time 0, servo setpoints and targets at the rest angles.
-  // Keeps the current scale orientations.
-  void reset();
-  // Scale orientation d_i [rad] per link (the design).
-  void set_orientations(const std::vector<double>& orientation);
+  // The one way to start a run (like MuJoCo's mj_resetData before a
+  // rollout): a fresh copy of the model's default state, the scale
+  // orientation d_i [rad] of every link (the design), then the project's
+  // initial state (rest joint angles, initial pose and velocities), time 0,
+  // servo setpoints and targets at the rest angles. Nothing of an earlier run
+  // survives, so what follows is a function of the design alone. Throws
+  // UserError for a wrong count or a non-finite orientation.
+  void reset(const std::vector<double>& orientation);
+  // reset(orientation()): the same design again (initially the project's).
+  void reset() { reset(std::vector<double>(orientation_)); }
+  // The design of the current run [rad], one per link.
+  const std::vector<double>& orientation() const { return orientation_; }
   // Servo targets [rad] per joint, clamped to the joint limits.
   void set_targets(const std::vector<double>& targets);
 
@@ -74,6 +80,7 @@ class Simulator {
   struct State;
   std::unique_ptr<State> s_;
   std::vector<double> targets_;
+  std::vector<double> orientation_;
   long steps_ = 0;
 };
 

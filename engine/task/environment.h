@@ -35,6 +35,10 @@ class Environment {
   virtual double control_period() const = 0;
   // Body length [m], for speeds in body lengths per second.
   virtual double body_length() const = 0;
+  // How many leading observation entries describe the design (e.g. cos d_i,
+  // sin d_i): inputs in [-1, 1] that a learner scales by a fixed rule, never
+  // by running statistics (ObsNormalizer::fixed).
+  virtual int design_inputs() const { return 0; }
 
   // Starts an episode (new targets drawn from rng).
   virtual void reset(Rng& rng) = 0;

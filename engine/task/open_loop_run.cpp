@@ -46,6 +46,7 @@ OpenLoopRun run_open_loop(Simulator& sim, double seconds, double sample_period) 
   const long total = std::lround(seconds / h);
   const long every = sample_period > 0 ? std::max(1L, std::lround(sample_period / h)) : total;
   OpenLoopRun run;
+  sim.reset();
   std::vector<double> targets(p.joints.size());
   auto wall0 = std::chrono::steady_clock::now();
   run.samples.push_back(sample(sim, 0.0, true));

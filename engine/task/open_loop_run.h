@@ -38,7 +38,8 @@ struct OpenLoopRun {
 };
 
 // Simulates `seconds` of the project's open-loop gait (or holds the rest
-// angles when the task has none) from the initial state, sampling every
+// angles when the task has none) from the initial state with the
+// simulator's design (it calls sim.reset() first), sampling every
 // `sample_period` seconds (rounded to whole steps; <= 0: no samples beyond
 // the first and last).
 OpenLoopRun run_open_loop(Simulator& sim, double seconds, double sample_period);

@@ -17,10 +17,7 @@ PointNavigation::PointNavigation(const SimModel& model, const std::vector<double
   arrival_radius_ = p.task.arrival_radius;
   bonus_ = p.task.arrival_bonus;
   max_steps_ = std::max(1, int(std::lround(p.task.episode_seconds / dt_)));
-  // The Simulator starts with the project's design; changing the orientation
-  // of a realized state trips a stale Simbody cache entry (Stage Instance), so
-  // only a different design is set, before anything is realized here.
-  if (orientation_ != p.design.orientation) sim_.set_orientations(orientation_);
+  sim_.reset(orientation_);
 }
 
 Vec2 PointNavigation::head() const {
@@ -36,7 +33,7 @@ void PointNavigation::new_target(Rng& rng) {
 }
 
 void PointNavigation::reset(Rng& rng) {
-  sim_.reset();
+  sim_.reset(orientation_);
   sim_.joint_angles(q_);
   q_prev_ = q_;
   steps_ = 0;

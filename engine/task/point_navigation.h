@@ -31,6 +31,7 @@ class PointNavigation final : public Environment {
 
   int observation_size() const override { return 2 * links_ + 2 * joints_ + 2; }
   int action_size() const override { return joints_; }
+  int design_inputs() const override { return 2 * links_; }
   double control_period() const override { return dt_; }
   double body_length() const override { return body_length_; }
   void reset(Rng& rng) override;

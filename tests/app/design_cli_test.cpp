@@ -51,6 +51,37 @@ TEST_CASE("design cli: a short search writes history, best design, project, traj
   CHECK(std::count(longer.begin(), longer.end(), '\n') == 1 + 12);
 }
 
+TEST_CASE("design cli: a fresh `simulate --design` of every recorded design reproduces its score exactly") {
+  const fs::path out = squama::test::temp_dir("design_cli_purity");
+  const std::string spin = q(squama::test::project_path("three_link_spin.toml"));
+  auto r = run_squama("design " + spin + " --method random --evaluations 5 --seed 3 --workers 1 --out " + q(out));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json ck = nlohmann::json::parse(squama::read_file(out / "checkpoint.json"));
+  REQUIRE(ck["records"].size() == 5);
+  for (size_t e = 0; e < 5; ++e) {
+    const auto& rec = ck["records"][e];
+    // A design file with the exact radians the search evaluated.
+    const fs::path design = out / ("design" + std::to_string(e) + ".json");
+    std::vector<double> deg;
+    for (double d : rec["orientation_rad"].get<std::vector<double>>()) deg.push_back(d * 180.0 / M_PI);
+    squama::write_file_atomic(design,
+                              nlohmann::json{{"orientation_deg", deg}, {"orientation_rad", rec["orientation_rad"]}}.dump());
+    const fs::path sim = out / ("sim" + std::to_string(e));
+    auto s = run_squama("simulate " + spin + " --design " + q(design) + " --out " + q(sim));
+    INFO(s.output);
+    REQUIRE(s.exit_code == 0);
+    const nlohmann::json summary = nlohmann::json::parse(squama::read_file(sim / "summary.json"));
+    CHECK(summary["objective"]["name"] == "rotation_deg");
+    CHECK(summary["objective"]["score"].get<double>() == rec["score"].get<double>());  // JSON doubles round-trip
+  }
+  const nlohmann::json best = nlohmann::json::parse(squama::read_file(out / "best_design.json"));
+  auto s = run_squama("simulate " + spin + " --design " + q(out / "best_design.json") + " --out " + q(out / "best"));
+  REQUIRE(s.exit_code == 0);
+  const nlohmann::json summary = nlohmann::json::parse(squama::read_file(out / "best" / "summary.json"));
+  CHECK(summary["objective"]["score"].get<double>() == best["score"].get<double>());
+}
+
 TEST_CASE("design cli: tasks and methods it cannot run are user errors") {
   const fs::path out = squama::test::temp_dir("design_cli_errors");
   auto nav = run_squama("design " + q(squama::test::project_path("three_link_nav.toml")) + " --out " + q(out));
@@ -94,7 +125,7 @@ TEST_CASE("codesign cli: two rounds write a run folder with the best design and 
                         "project.toml", "run.json", "eval.json"})
     CHECK(fs::exists(out / f));
   const std::string history = squama::read_file(out / "design_history.csv");
-  CHECK(history.rfind("iteration,head_deg,mid_deg,tail_deg,score,best_score,tr_length,success_rate", 0) == 0);
+  CHECK(history.rfind("iteration,head_deg,mid_deg,tail_deg,score,score_se,centre,centre_score,best_score,tr_side_deg,success_rate", 0) == 0);
   CHECK(std::count(history.begin(), history.end(), '\n') == 3);
   auto manifest = nlohmann::json::parse(squama::read_file(out / "run.json"));
   CHECK(manifest["control_steps"] == 2 * 2048);

@@ -78,7 +78,8 @@ void write_policy(const fs::path& file, int observations, int actions, std::uint
   ActorCritic ac = make_actor_critic(observations, actions, {8});
   Rng rng(seed);
   init_actor_critic(ac, rng);
-  ObsNormalizer norm{RunningMeanStd(observations)};
+  ObsNormalizer norm;
+  norm.stats = RunningMeanStd(observations);
   const ActionScaling scaling = joint_limit_scaling(std::vector<double>(actions, -1.0), std::vector<double>(actions, 1.0));
   write_file_atomic(file, policy_json(ac, norm, scaling, nlohmann::json::array()).dump());
 }

@@ -92,7 +92,7 @@ TEST_CASE("render: a run folder's curves.csv and design history") {
   scene::ChartAxes deg = scene::chart_axes(h, 0, orientation_columns(h));
   CHECK(history.near(hv.to_pixel(deg.to_chart(2, -25)), scene::palette::series(1)));  // mid_deg
   scene::ChartAxes tr = scene::chart_axes(h, 0, {5});
-  CHECK(history.near(hv.to_pixel(tr.to_chart(3, 1.6) + Vec2{0, -2 * scene::kChartStride}), scene::palette::series(0)));
+  CHECK(history.near(hv.to_pixel(tr.to_chart(3, 576) + Vec2{0, -2 * scene::kChartStride}), scene::palette::series(0)));
 
   auto missing = test::run_squama("render '" + dir.string() + "' --view curves --out '" + (dir / "x.png").string() + "'");
   CHECK(missing.exit_code == 2);

@@ -92,6 +92,7 @@ TEST_CASE("run.py: a closed-loop dry run evaluates the policy on replayed state 
   fs::path dir = write_bundle("run_py_closed", o);
   // The policy by hand (policy_tiny.json): h0 = tanh(2 (q0 - 0.1)), h1 = tanh(qdot0 / 2 +
   // 0.25 sin(90 deg) + 0.1); a = (h0, h1, clip(h0/2 - h1/2 + 3)); q = offset + a / 2.
+  // The design input sin(90 deg) is "fixed": used as is, not (1 - 0.5) / 2 by its mean and var.
   const double q0[] = {0.3, 0.35, 0.2}, rate0[] = {0.0, 0.1, -0.3};
   std::vector<int> rest;
   for (const auto& c : servos) rest.push_back(lx16a::angle_to_position(c, c.rest));

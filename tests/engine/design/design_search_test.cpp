@@ -83,7 +83,7 @@ TEST_CASE("design search: the trust region finds the optimum and beats random se
   for (size_t i = 1; i < tr.history.size(); ++i) CHECK(tr.history[i].best_score >= tr.history[i - 1].best_score);
   CHECK(tr.history.back().control_steps == 60 * 20);
   const std::string csv = read_file(fs::path(o.out_dir) / "design_history.csv");
-  CHECK(csv.rfind("iteration,evaluation,restart,l0_deg,l1_deg,l2_deg,score,best_score,tr_length", 0) == 0);
+  CHECK(csv.rfind("iteration,evaluation,restart,l0_deg,l1_deg,l2_deg,score,best_score,tr_side_deg", 0) == 0);
 }
 
 TEST_CASE("design search: global BO and NLopt improve on the start design within the budget") {

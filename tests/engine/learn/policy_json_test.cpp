@@ -18,6 +18,7 @@ TEST_CASE("policy json: save then load gives identical actions and passes the de
   n.stats.mean << 0.1, -0.2, 0.3, 0.0, 1.0;
   n.stats.var << 1.0, 2.0, 0.5, 3.0, 0.25;
   n.stats.count = 77;
+  n.fixed = {1, 1, 0, 0, 0};  // two design inputs pass through unscaled
   Policy p{ac, n, joint_limit_scaling({-2.0, -1.0}, {2.0, 1.5})};
   const auto dir = test::temp_dir("policy_json");
   const std::string file = (dir / "policy.json").string();
@@ -25,6 +26,7 @@ TEST_CASE("policy json: save then load gives identical actions and passes the de
   Policy q = load_policy(file);
   CHECK(q.ac.params == p.ac.params);
   CHECK(q.obs_norm.stats.count == 77);
+  CHECK(q.obs_norm.fixed == n.fixed);
   CHECK(q.action.offset[1] == Approx(0.25));
   ActionRule a = deterministic_policy(p), b = deterministic_policy(q);
   for (int k = 0; k < 20; ++k) {

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "engine/learn/running_stats.h"
 
 using namespace squama;
@@ -29,4 +31,31 @@ TEST_CASE("running stats: the observation normalizer standardizes then clips") {
   n.apply(x, out);
   CHECK(out[0] == Approx(1.0).epsilon(1e-6));
   CHECK(out[1] == 5.0);
+}
+
+TEST_CASE("running stats: the normalizer leaves design entries untouched whatever the data") {
+  // Rows 0-1: design inputs cos d, sin d, constant on one design (their
+  // running variance would collapse to ~0); row 2: an ordinary input.
+  Eigen::MatrixXd batch(3, 50);
+  for (int c = 0; c < 50; ++c) batch.col(c) << std::cos(0.3), std::sin(0.3), 10.0 + (c % 7);
+  ObsNormalizer n;
+  n.stats = RunningMeanStd(3);
+  n.fix_leading(2);
+  for (int k = 0; k < 5; ++k) n.update(batch);
+  CHECK(n.stats.mean[0] == 0.0);
+  CHECK(n.stats.var[0] == 1.0);
+  CHECK(n.stats.mean[2] == Approx(13.0).epsilon(0.02));
+  // A design 10 deg away passes through exactly; the ordinary input is standardized.
+  const double x[3] = {std::cos(0.3 + 0.1745), std::sin(0.3 + 0.1745), 13.0};
+  double out[3];
+  n.apply(x, out);
+  CHECK(out[0] == x[0]);
+  CHECK(out[1] == x[1]);
+  CHECK(std::abs(out[2]) < 0.1);
+  // Without the fixed scaling the same data send the nearby design to the clip.
+  ObsNormalizer plain;
+  plain.stats = RunningMeanStd(3);
+  for (int k = 0; k < 5; ++k) plain.update(batch);
+  plain.apply(x, out);
+  CHECK(std::abs(out[0]) == plain.clip);
 }

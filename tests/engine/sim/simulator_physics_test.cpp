@@ -65,20 +65,24 @@ TEST_CASE("simulator: a non-finite state stops the run naming the link") {
   SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   CHECK_THROWS_WITH(sim.set_targets({1.0, std::nan("")}), "servo target for joint 'joint1' is not finite (nan)");
-  // A NaN scale orientation poisons the tail's friction force.
-  sim.set_orientations({0.0, 0.0, std::nan("")});
-  sim.set_targets({1.0, -1.0});
-  // At rest friction is zero; the NaN enters at the first moving step and the
-  // mass matrix solve spreads it to every coordinate: the first link is named.
-  CHECK_THROWS_WITH(sim.run(10), Catch::Contains("simulation diverged at t = 0.0020 s") &&
-                                     Catch::Contains("link 'link0'") && Catch::Contains("non-finite"));
+  CHECK_THROWS_WITH(sim.reset({0.0, 0.0, std::nan("")}), Catch::Contains("orientation of link 'link2' is not finite"));
+  CHECK_THROWS_WITH(sim.reset({0.0, 0.0}), Catch::Contains("one orientation per link (3), got 2"));
+  // A NaN initial velocity (the reader rejects one; a program may not) enters
+  // the root's coordinates at the first step: the first link is named.
+  Project bad = p;
+  bad.initial.all.velocity.x = std::nan("");
+  SimModel bad_model(bad, test::shipped_scales());
+  Simulator poisoned(bad_model);
+  poisoned.set_targets({1.0, -1.0});
+  CHECK_THROWS_WITH(poisoned.run(10), Catch::Contains("simulation diverged at t = 0.00") &&
+                                          Catch::Contains("link 'link0'") && Catch::Contains("non-finite"));
 }
 
-TEST_CASE("simulator: workers sharing one model are independent and deterministic") {
+TEST_CASE("simulator: simulators sharing one model, used in turn on one thread, do not disturb each other") {
   Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
   SimModel model(p, test::shipped_scales());
   Simulator a(model), b(model);
-  b.set_orientations({1.0, 2.0, 3.0});
+  b.reset({1.0, 2.0, 3.0});
   RunSummary rb = run_open_loop(b, 1.0, 0.0).summary;
   RunSummary ra = run_open_loop(a, 1.0, 0.0).summary;
   Simulator c(model);
@@ -127,13 +131,11 @@ TEST_CASE("simulator: orientations can change between runs of one simulator") {
   SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   RunSummary first = run_open_loop(sim, 1.0, 0.0).summary;
-  sim.set_orientations({3.14159, 3.14159, 3.14159});  // scales now point forward
-  sim.reset();
+  sim.reset({3.14159, 3.14159, 3.14159});  // scales now point forward
   RunSummary flipped = run_open_loop(sim, 1.0, 0.0).summary;
   CHECK(first.forward_distance > 0.05);
   CHECK(flipped.forward_distance < 0.0);
-  sim.set_orientations({0.0, 0.0, 0.0});
-  sim.reset();
+  sim.reset({0.0, 0.0, 0.0});
   CHECK(run_open_loop(sim, 1.0, 0.0).summary.final_com.x == first.final_com.x);
 }
 
