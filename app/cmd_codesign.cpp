@@ -9,6 +9,8 @@
 
 #include "app/commands.h"
 #include "engine/design/codesign.h"
+#include "engine/design/codesign_problem.h"
+#include "engine/model/codesign_method.h"
 #include "engine/io/data_dir.h"
 #include "engine/io/project_writer.h"
 #include "engine/learn/evaluate.h"
@@ -32,9 +34,9 @@ void add_codesign_command(CLI::App& app) {
       "codesign", "Co-design scale orientations and a warm-started PPO controller (point navigation, paper Alg. 2)");
   cmd->add_option("project", o->project, "Project TOML file ([task] type = \"point_navigation\")")->required();
   cmd->add_option("--design", o->design, "Start design {\"orientation_deg\": [...]} (default: the project's)");
-  cmd->add_option("--method", o->method,
-                  "trust_region, bo, random (designs proposed per round) or fixed (the start design: fixed design + "
-                  "RL on the same budget); default: [optimizer] method");
+  std::string method_help = "Co-design method (default: [optimizer] method):";
+  for (const CodesignMethodInfo& m : codesign_methods()) method_help += fmt::format("\n  {}: {}", m.name, m.help);
+  cmd->add_option("--method", o->method, method_help);
   cmd->add_option("--designs", o->designs, "Design rounds, the start design first (default 40)");
   cmd->add_option("--ppo-iterations", o->iterations,
                   "PPO iterations (2048 control steps each) per design (default: [optimizer] ppo_iterations_per_design)");
@@ -65,6 +67,9 @@ void add_codesign_command(CLI::App& app) {
     c.out_dir = o->out;
     c.resume = o->resume;
     c.action = nav.action_scaling();
+    c.proposer.command = p.optimizer.external_command;
+    c.proposer.timeout_s = p.optimizer.external_timeout;
+    c.proposer.problem = codesign_problem_json(p, scales);
     c.observation_layout = nav.observation_layout();
     c.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
     std::fprintf(stderr, "codesign %s: %s, %d designs x %d PPO iterations + %d warm-up (%lld control steps) on %d workers\n",

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "engine/model/codesign_method.h"
+#include "engine/design/command_proposer.h"
 #include "engine/design/design_method.h"
 #include "engine/design/design_table.h"
 #include "engine/design/free_links.h"
@@ -28,30 +30,43 @@ namespace {
 constexpr const char* kFormat = "squama-codesign-checkpoint-2";
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string canonical(const std::string& m) {
-  if (m == "bo_rl") return "bo";
-  if (m == "random_rl") return "random";
-  if (m == "fixed_rl") return "fixed";
-  return m;
-}
-
 }  // namespace
 
 CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, const CodesignOptions& o) {
-  const std::string method_name = canonical(o.method);
+  const CodesignMethodInfo& info = codesign_method(o.method, "method");
+  const std::string method_name = info.name;
   if (o.designs < 1) throw UserError("designs: must be at least 1");
   if (o.ppo_iterations_per_design < 1) throw UserError("[optimizer] ppo_iterations_per_design: must be at least 1");
   const FreeLinks free(p);
-  if (free.empty() && method_name != "fixed")
+  if (free.empty() && info.method != CodesignMethod::fixed_rl)
     throw UserError(p.source_file + ": [design] frozen: every link is frozen; nothing to optimize");
   std::unique_ptr<DesignMethod> method;
   OptimizerSettings settings = o.settings;
   settings.trust_region = with_defaults(settings.trust_region, codesign_region_defaults());
-  if (method_name != "fixed") method = make_design_method(method_name, free.size(), settings, /*local=*/true);
+  if (info.method == CodesignMethod::command) {
+    if (o.proposer.command.empty())
+      throw UserError(p.source_file + ": [optimizer] external_command: method 'command' needs the program to run");
+    CommandProposerSettings cs = o.proposer;
+    cs.work_dir = (fs::path(o.out_dir) / "proposer").string();
+    for (int i = 0; i < static_cast<int>(p.links.size()); ++i)
+      if (i >= static_cast<int>(p.design.frozen.size()) || !p.design.frozen[static_cast<size_t>(i)])
+        cs.free_links.push_back(p.links[static_cast<size_t>(i)].name);
+    method = make_command_proposer(cs);
+  } else if (*info.proposer) {
+    method = make_design_method(info.proposer, free.size(), settings, /*local=*/true);
+  }
 
+  // The budget: every method trains designs x ppo_iterations_per_design +
+  // warmup_iterations PPO iterations. A shared controller anneals over all of
+  // them; a controller per design (bo_rl, random_rl) gets an equal share,
+  // from scratch, and anneals over its own.
+  const long long total_iterations = static_cast<long long>(o.designs) * o.ppo_iterations_per_design + o.warmup_iterations;
+  auto share = [&](int round) -> int {
+    if (info.shared) return o.ppo_iterations_per_design + (round == 0 ? o.warmup_iterations : 0);
+    return static_cast<int>(total_iterations / o.designs + (round < total_iterations % o.designs ? 1 : 0));
+  };
   PpoConfig cfg = o.ppo;
-  cfg.total_steps =
-      (static_cast<long long>(o.designs) * o.ppo_iterations_per_design + o.warmup_iterations) * cfg.batch();
+  cfg.total_steps = (info.shared ? total_iterations : share(0)) * cfg.batch();
   const std::vector<double> d0 = free.embed(free.free_part(p.design.orientation));
   int observations = 0, actions = 0, design_inputs = 0;
   {
@@ -81,6 +96,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
     expect("ppo_iterations_per_design", o.ppo_iterations_per_design);
     expect("eval_episodes", o.eval_episodes);
     expect("warmup_iterations", o.warmup_iterations);
+    try {
     for (const auto& r : j.at("records")) {
       CodesignRecord c;
       c.round = r.at("round").get<int>();
@@ -105,14 +121,19 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
       c.wall_seconds = r.at("wall_seconds").get<double>();
       cached.push_back(c);
     }
+    } catch (const nlohmann::json::exception& e) {
+      throw UserError(fmt::format("{}: records: {} (expected what squama codesign writes; delete the folder or run "
+                                  "without --resume)", file, e.what()));
+    }
     std::vector<EnvSlot> slots = make_env_slots(cfg.envs, cfg.seed, [&] { return make_env(d0); });
     std::vector<CurveRow> curves;
     double wall = 0.0;
-    restore_checkpoint(file, j.at("ppo"), cfg, st, slots, curves, wall);
+    // A controller per design starts afresh every round: nothing to restore.
+    if (info.shared) restore_checkpoint(file, j.at("ppo"), cfg, st, slots, curves, wall);
   }
 
   CodesignResult out;
-  Rng rng(cfg.seed, 0x5EED);
+  Rng rng(o.ppo.seed, 0x5EED);
   PpoScratch scratch;
   double wall = cached.empty() ? 0.0 : cached.back().wall_seconds;
   int done_here = 0, iterations_here = 0;
@@ -121,6 +142,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
   std::vector<double> latest;
   std::vector<bool> fresh;  // scored by the current controller
   long long eval_steps = cached.empty() ? 0 : cached.back().eval_control_steps;
+  long long train_steps = cached.empty() ? 0 : cached.back().control_steps;
 
   auto incumbent = [&]() {
     int b = -1;
@@ -144,7 +166,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
     nlohmann::json bj = {{"orientation_deg", to_degrees(b.orientation)}, {"orientation_rad", b.orientation},
                          {"score", latest[static_cast<size_t>(out.best)]},
                          {"objective", "mean_eval_return"},          {"round", b.round},
-                         {"method", method_name},                 {"seed", cfg.seed},
+                         {"method", method_name},                 {"seed", o.ppo.seed},
                          {"eval", nav_summary_json(b.eval)}};
     write_file_atomic(dir / "best_design.json", bj.dump(2) + "\n");
     write_policy(dir / "final_policy.json");
@@ -198,10 +220,15 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
 
   for (int round = 0; round < o.designs; ++round) {
     if (o.stop_after > 0 && done_here >= o.stop_after) break;
-    std::vector<double> d = d0;
-    if (round > 0 && method) d = free.embed(method->propose(1, rng).at(0));
-    CodesignRecord rec;
     const bool replay = round < static_cast<int>(cached.size());
+    std::vector<double> d = d0;
+    if (round > 0 && method) {
+      // A method that is not a function of its Rng (an external program) is
+      // not asked again for a recorded round.
+      if (replay && !method->replayable()) d = cached[static_cast<size_t>(round)].orientation;
+      else d = free.embed(method->propose(1, rng).at(0));
+    }
+    CodesignRecord rec;
     if (replay) {
       rec = cached[static_cast<size_t>(round)];
       if (rec.orientation != d)
@@ -213,9 +240,18 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
     }
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<EnvSlot> slots =
-        make_env_slots(cfg.envs, cfg.seed * 1'000'033ULL + static_cast<std::uint64_t>(round), [&] { return make_env(d); });
-    const int iterations = o.ppo_iterations_per_design + (round == 0 ? o.warmup_iterations : 0);
+        make_env_slots(cfg.envs, o.ppo.seed * 1'000'033ULL + static_cast<std::uint64_t>(round), [&] { return make_env(d); });
+    const int iterations = share(round);
+    if (!info.shared) {
+      // A new controller, trained from scratch on this design alone.
+      cfg.total_steps = static_cast<long long>(iterations) * cfg.batch();
+      cfg.seed = o.ppo.seed * 1'000'039ULL + static_cast<std::uint64_t>(round);
+      const long long before = train_steps;
+      st = make_ppo_state(cfg, observations, actions, design_inputs);
+      st.control_steps = before;
+    }
     for (int k = 0; k < iterations; ++k) ppo_iteration(st, slots, cfg, o.workers, scratch);
+    train_steps = st.control_steps;
     iterations_here += iterations;
     const Evaluation ev = score_design(d);
     rec.round = round;
@@ -224,18 +260,22 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
     rec.score = ev.summary.mean_return;
     rec.score_se = ev.return_standard_error();
     // The controller improves from round to round, so an incumbent scored
-    // rounds ago was scored by a weaker one: re-score it (on the same
-    // episodes) with the controller that scored the new design, until the
-    // best design's score is a current one (at most 3 re-scorings a round).
-    {
+    // rounds ago was scored by a weaker one: every round the incumbent is
+    // re-scored (on the same episodes) by the controller that scored the new
+    // design, so the method compares the two by one controller; and again
+    // for whichever design then has the best stale score, until the best
+    // score is a current one (at most 3 re-scorings a round).
+    if (info.shared && !latest.empty()) {
       std::vector<double> trial = latest;
       std::vector<bool> now(latest.size(), false);
+      const int before = incumbent();
       trial.push_back(rec.score);
       now.push_back(true);
       for (int k = 0; k < 3; ++k) {
         size_t b = 0;
         for (size_t i = 1; i < trial.size(); ++i)
           if (trial[i] > trial[b]) b = i;
+        if (k == 0 && out.history[static_cast<size_t>(before)].orientation != d) b = static_cast<size_t>(before);
         if (now[b]) break;
         const double refreshed = score_design(out.history[b].orientation).summary.mean_return;
         rec.refreshed.emplace_back(static_cast<int>(b), refreshed);
@@ -244,7 +284,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
       }
     }
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    rec.control_steps = st.control_steps;
+    rec.control_steps = train_steps;
     rec.eval_control_steps = eval_steps;
     rec.wall_seconds = wall;
     ++done_here;
@@ -257,7 +297,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
       std::string line = fmt::format(
           "design {}/{}  steps {}+{}  return {:.3f} ± {:.3f} (success {:.2f}, speed {:.4f} m/s)", round + 1,
-          o.designs, st.control_steps, eval_steps, rec.score, rec.score_se, rec.eval.success_rate, rec.eval.speed);
+          o.designs, train_steps, eval_steps, rec.score, rec.score_se, rec.eval.success_rate, rec.eval.speed);
       for (const auto& [r, score] : rec.refreshed) line += fmt::format("  centre r{} now {:.3f}", r, score);
       line += fmt::format("  best {:.3f} at ({}) deg", latest[static_cast<size_t>(out.best)],
                           degrees_text(b.orientation));
@@ -265,8 +305,9 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
         line += fmt::format("  tr {:.3g} deg", rad_to_deg(out.history.back().region_length));
       // ETA by PPO iterations still to run (round 0 carries the warm-up).
       const double per_iteration = elapsed / static_cast<double>(iterations_here);
-      line += fmt::format("  wall {:.0f} s  ETA {:.0f} s", wall,
-                          per_iteration * (o.designs - round - 1) * o.ppo_iterations_per_design);
+      long long left = 0;
+      for (int r = round + 1; r < o.designs; ++r) left += share(r);
+      line += fmt::format("  wall {:.0f} s  ETA {:.0f} s", wall, per_iteration * static_cast<double>(left));
       o.progress(line);
     }
   }

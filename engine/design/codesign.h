@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/design/command_proposer.h"
 #include "engine/learn/policy_json.h"
 #include "engine/learn/ppo_config.h"
 #include "engine/learn/ppo_update.h"
@@ -42,7 +43,7 @@
 namespace squama {
 
 struct CodesignOptions {
-  std::string method = "trust_region";  // trust_region | bo | random | fixed (and the *_rl spellings)
+  std::string method = "trust_region";  // codesign_method.h
   int designs = 40;                     // rounds, the project's design first
   int ppo_iterations_per_design = 2;
   int warmup_iterations = 0;  // extra PPO iterations on the start design (round 0)
@@ -50,6 +51,7 @@ struct CodesignOptions {
   int workers = 1;
   PpoConfig ppo;  // seed, batch; total_steps is set to designs x iterations x batch
   OptimizerSettings settings;
+  CommandProposerSettings proposer;  // method "command": the program, timeout, problem (work_dir: DIR/proposer)
   std::string out_dir;
   bool resume = false;
   ActionScaling action;  // written into the policy files

@@ -28,6 +28,10 @@ class DesignMethod {
   // number of restarts so far, for the design history.
   virtual double region_length() const { return std::numeric_limits<double>::quiet_NaN(); }
   virtual int restarts() const { return 0; }
+  // Whether propose() is a function of the Rng and the scores told so far:
+  // then a resumed run replays it; otherwise (an external program) the
+  // recorded designs are told again without asking.
+  virtual bool replayable() const { return true; }
 };
 
 // "trust_region": TuRBO-1 with a periodic GP and Thompson sampling over

@@ -238,8 +238,8 @@ std::unique_ptr<DesignMethod> make_random_method(int dims) { return std::make_un
 std::unique_ptr<DesignMethod> make_design_method(const std::string& name, int dims, const OptimizerSettings& s,
                                                  bool local) {
   if (name == "trust_region") return make_trust_region_method(dims, s.trust_region, local);
-  if (name == "bo" || name == "bo_rl") return make_global_bo_method(dims, s.trust_region.candidates);
-  if (name == "random" || name == "random_rl") return make_random_method(dims);
+  if (name == "bo" || name == "bo_rl" || name == "bo_shared") return make_global_bo_method(dims, s.trust_region.candidates);
+  if (name == "random" || name == "random_rl" || name == "random_shared") return make_random_method(dims);
   throw UserError(fmt::format("optimizer method '{}' cannot propose designs here (design methods: trust_region, "
                               "bo, random, nlopt)", name));
 }

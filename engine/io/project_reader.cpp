@@ -8,6 +8,7 @@
 #include "engine/io/did_you_mean.h"
 #include "engine/io/toml_table.h"
 #include "engine/model/topology.h"
+#include "engine/model/codesign_method.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
@@ -266,9 +267,10 @@ void read_optimizer(TomlTable& root, Project& p) {
   auto t = root.subtable("optimizer");
   if (!t) return;
   OptimizerSettings& o = p.optimizer;
-  o.method = t->choice_or(
-      "method", {"trust_region", "bo_rl", "random_rl", "fixed_rl", "joint_policy", "external", "nlopt"},
-      o.method);
+  std::vector<std::string> methods;  // co-design's, and nlopt for `squama design`
+  for (const CodesignMethodInfo& m : codesign_methods()) methods.push_back(m.name);
+  methods.push_back("nlopt");
+  o.method = t->choice_or("method", methods, o.method);
   long long seed = t->integer_or("seed", 0);
   if (seed < 0) t->fail("seed", fmt::format("must be >= 0 (got {})", seed));
   o.seed = static_cast<std::uint64_t>(seed);
@@ -285,8 +287,10 @@ void read_optimizer(TomlTable& root, Project& p) {
   if (ev < 1) t->fail("eval_episodes", "must be >= 1");
   o.eval_episodes = static_cast<int>(ev);
   o.external_command = t->string_or("external_command", "");
-  if (o.method == "external" && o.external_command.empty())
-    t->fail("external_command", "method 'external' needs external_command (a program that reads "
+  o.external_timeout = t->positive_or("external_timeout_s", o.external_timeout);
+  if (o.external_timeout > 86400) t->fail("external_timeout_s", "must be at most 86400 s (a day)");
+  if (o.method == "command" && o.external_command.empty())
+    t->fail("external_command", "method 'command' needs external_command (a program that reads "
                                 "the problem as JSON on stdin and prints a design)");
   o.nlopt_algorithm = t->choice_or("nlopt_algorithm",
                                    {"LN_COBYLA", "LN_BOBYQA", "LN_NELDERMEAD", "LN_SBPLX",

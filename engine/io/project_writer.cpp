@@ -143,6 +143,7 @@ void write_optimizer(Out& o, const Project& p) {
   o.integer("ppo_iterations_per_design", s.ppo_iterations_per_design);
   o.integer("eval_episodes", s.eval_episodes);
   o.str("external_command", s.external_command);
+  o.num("external_timeout_s", s.external_timeout);
   o.str("nlopt_algorithm", s.nlopt_algorithm);
   const TrustRegionSettings& tr = s.trust_region;
   o.section("[optimizer.trust_region]");

@@ -148,7 +148,8 @@ struct OptimizerSettings {
   int workers = 0;  // 0 = number of cores
   int ppo_iterations_per_design = 2;
   int eval_episodes = 4;
-  std::string external_command;
+  std::string external_command;      // method "command": the design proposer (a shell command line)
+  double external_timeout = 120.0;   // s, per proposal
   std::string nlopt_algorithm = "LN_COBYLA";
   TrustRegionSettings trust_region;
 

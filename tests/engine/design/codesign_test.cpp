@@ -6,13 +6,16 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 
 #include "engine/design/codesign.h"
 #include "engine/task/point_mass_navigation.h"
+#include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "test_paths.h"
 
 using namespace squama;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -92,4 +95,60 @@ TEST_CASE("codesign: a stopped run resumes to the uninterrupted result") {
   }
   for (const char* f : {"policy.json", "final_policy.json"})
     CHECK(read_file(std::filesystem::path(part.out_dir) / f) == read_file(std::filesystem::path(whole.out_dir) / f));
+}
+
+TEST_CASE("codesign: every method spends the same training budget, and evaluation steps are counted") {
+  // 6 designs x 1 iteration + 2 warm-up = 8 iterations of 512 control steps.
+  for (const char* m : {"trust_region", "bo_shared", "random_shared", "bo_rl", "random_rl", "fixed_rl"}) {
+    INFO(m);
+    CodesignOptions o = options(m, 6, std::string("codesign_budget_") + m);
+    o.warmup_iterations = 2;
+    const CodesignResult r = run_codesign(one_link(), stand_in(), o);
+    REQUIRE(r.history.size() == 6);
+    CHECK(r.history.back().control_steps == 8 * 512);
+    // Every round scores its design on the evaluation episodes; shared
+    // controllers also re-score the incumbent.
+    CHECK(r.history.back().eval_control_steps >= 6 * o.eval_episodes * 60);
+    if (std::string(m) == "bo_rl" || std::string(m) == "random_rl") {
+      // A controller per design, an equal share: 2, 2, 1, 1, 1, 1 iterations.
+      CHECK(r.history[0].control_steps == 2 * 512);
+      CHECK(r.history[1].control_steps == 4 * 512);
+      CHECK(r.history[2].control_steps == 5 * 512);
+      for (const CodesignRecord& rec : r.history) CHECK(rec.refreshed.empty());
+    } else if (std::string(m) != "fixed_rl") {
+      CHECK(r.history[0].control_steps == 3 * 512);  // the warm-up on the start design
+      for (size_t i = 1; i < r.history.size(); ++i) CHECK(r.history[i].refreshed.size() >= 1);  // the incumbent re-scored
+    }
+  }
+}
+
+TEST_CASE("codesign: an external proposer drives the shared controller, and a resumed run does not ask it again") {
+  const std::string script = (test::source_dir() / "scripts/proposers/local_step.py").string();
+  CodesignOptions o = options("command", 4, "codesign_command");
+  o.proposer.command = "python3 '" + script + "' --step 30";
+  o.proposer.problem = {{"robot", {{"links", {{{"name", "body"}, {"start_orientation_deg", 286.5}}}}}}};
+  o.stop_after = 3;
+  const CodesignResult first = run_codesign(one_link(), stand_in(), o);
+  CHECK(first.history.size() == 3);
+  for (size_t i = 1; i < 3; ++i)
+    CHECK(std::abs(wrap_pi(first.history[i].orientation[0] - first.history[i - 1].orientation[0])) <= 2 * deg_to_rad(30));
+  // Resume with a program that counts its calls: only the one new round asks.
+  const fs::path calls = fs::path(o.out_dir) / "calls.txt";
+  o.proposer.command = "echo x >> '" + calls.string() + "'; python3 '" + script + "' --step 30";
+  o.stop_after = 0;
+  o.resume = true;
+  const CodesignResult rest = run_codesign(one_link(), stand_in(), o);
+  REQUIRE(rest.history.size() == 4);
+  for (size_t i = 0; i < 3; ++i) CHECK(rest.history[i].orientation == first.history[i].orientation);
+  CHECK(read_file(calls) == "x\n");
+  CHECK(fs::exists(fs::path(o.out_dir) / "proposer" / "round_3.json"));
+}
+
+TEST_CASE("codesign: unknown and ambiguous method names are user errors listing the methods") {
+  CHECK_THROWS_WITH(run_codesign(one_link(), stand_in(), options("annealing", 2, "codesign_bad")),
+                    Catch::Contains("unknown co-design method 'annealing'") && Catch::Contains("bo_rl"));
+  CHECK_THROWS_WITH(run_codesign(one_link(), stand_in(), options("bo", 2, "codesign_bad")),
+                    Catch::Contains("ambiguous") && Catch::Contains("bo_shared"));
+  CHECK_THROWS_WITH(run_codesign(one_link(), stand_in(), options("command", 2, "codesign_bad")),
+                    Catch::Contains("needs the program"));
 }

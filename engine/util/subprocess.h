@@ -1,0 +1,24 @@
+// Runs a shell command line as a child process with a bounded conversation:
+// `input` on its stdin (then closed), at most `max_output` bytes of stdout
+// kept, killed (its whole process group) after `timeout_s` seconds. stderr
+// is kept too (at most max_output bytes) for error messages. The child runs
+// in `cwd` (when not empty) with the parent's environment.
+#pragma once
+
+#include <string>
+
+namespace squama {
+
+struct SubprocessResult {
+  int exit_code = -1;     // -1 when killed or not started
+  int signal = 0;         // the signal that ended it (0: none)
+  bool timed_out = false;
+  bool output_truncated = false;
+  std::string out, err;
+  std::string error;      // a failure to start (fork, pipe, chdir)
+};
+
+SubprocessResult run_subprocess(const std::string& command_line, const std::string& input, double timeout_s,
+                                size_t max_output = 1 << 20, const std::string& cwd = "");
+
+}  // namespace squama
