@@ -175,6 +175,11 @@ struct Project {
   int link_index(const std::string& name) const;
   int joint_index(const std::string& name) const;
   double total_length() const;
+  // The head is link 0 (point navigation places targets from it); the body
+  // length is the longest chain of links from the head through the joints
+  // (sum of their lengths): a chain's total length, a Y's head + body + one
+  // arm. Targets sit one body length away; rewards count body lengths.
+  double body_length() const;
   double total_mass() const;
 
   // Field-wise; includes source lines and file (clear them to compare content).

@@ -28,9 +28,9 @@ std::string project_summary(const Project& p, const ScaleLibrary& scales) {
                      p.sim.control_rate,
                      static_cast<long>(std::lround(1.0 / (p.sim.control_rate * p.sim.time_step))));
   out += fmt::format("robot    {} links, {} joints, {} bodies, {} DOFs (planar), total length {:.3f} m, "
-                     "total mass {:.3f} kg\n",
+                     "body length {:.3f} m (head '{}'), total mass {:.3f} kg\n",
                      p.links.size(), p.joints.size(), topo.body_count(), planar_dofs(topo, p),
-                     p.total_length(), p.total_mass());
+                     p.total_length(), p.body_length(), p.links.empty() ? "" : p.links[0].name, p.total_mass());
   out += fmt::format("\n  {:<3} {:<12} {:>8} {:>8} {:>8} {:>8}  {:<14} {:>9} {:>6} {:>5}\n", "#",
                      "link", "length_m", "width_m", "height_m", "mass_kg", "scale",
                      "orient_deg", "frozen", "body");

@@ -12,7 +12,7 @@ PointNavigation::PointNavigation(const SimModel& model, const std::vector<double
   links_ = model.link_count();
   joints_ = model.joint_count();
   dt_ = model.steps_per_control() * p.sim.time_step;
-  body_length_ = p.total_length();
+  body_length_ = p.body_length();
   target_distance_ = p.task.target_distance > 0 ? p.task.target_distance : body_length_;
   arrival_radius_ = p.task.arrival_radius;
   bonus_ = p.task.arrival_bonus;
