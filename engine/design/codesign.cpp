@@ -17,6 +17,7 @@
 #include "engine/io/json_file.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/evaluate.h"
+#include "engine/task/design_stage.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
@@ -68,9 +69,16 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
   PpoConfig cfg = o.ppo;
   cfg.total_steps = (info.shared ? total_iterations : share(0)) * cfg.batch();
   const std::vector<double> d0 = free.embed(free.free_part(p.design.orientation));
+  // BodyGen-MLP trains on episodes that open with a design stage.
+  const bool joint = info.method == CodesignMethod::bodygen_mlp;
+  auto task_env = [&](const std::vector<double>& d) -> std::unique_ptr<Environment> {
+    if (joint) return std::make_unique<DesignStageEnvironment>(make_env(d0), free.indices(), d0);
+    return make_env(d);
+  };
+  const int task_actions = make_env(d0)->action_size();
   int observations = 0, actions = 0, design_inputs = 0;
   {
-    std::unique_ptr<Environment> env = make_env(d0);
+    std::unique_ptr<Environment> env = task_env(d0);
     observations = env->observation_size();
     actions = env->action_size();
     design_inputs = env->design_inputs();
@@ -125,7 +133,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
       throw UserError(fmt::format("{}: records: {} (expected what squama codesign writes; delete the folder or run "
                                   "without --resume)", file, e.what()));
     }
-    std::vector<EnvSlot> slots = make_env_slots(cfg.envs, cfg.seed, [&] { return make_env(d0); });
+    std::vector<EnvSlot> slots = make_env_slots(cfg.envs, cfg.seed, [&] { return task_env(d0); });
     std::vector<CurveRow> curves;
     double wall = 0.0;
     // A controller per design starts afresh every round: nothing to restore.
@@ -150,15 +158,38 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
       if (b < 0 || latest[i] > latest[static_cast<size_t>(b)]) b = static_cast<int>(i);
     return b;
   };
+  // BodyGen-MLP: the design its deterministic policy chooses (set by score_design).
+  std::vector<double> chosen = d0;
   auto score_design = [&](const std::vector<double>& d) {
-    std::unique_ptr<Environment> env = make_env(d);
+    std::unique_ptr<Environment> env = task_env(d);
     Evaluation ev = evaluate(*env, deterministic_policy(Policy{st.ac, st.obs_norm, o.action}), o.eval_episodes, eval_seed);
+    if (joint) chosen = static_cast<const DesignStageEnvironment&>(*env).design();
     eval_steps += ev.control_steps;
     return ev;
   };
 
+  // The task controller: for BodyGen-MLP the control part of the joint policy
+  // (without the stage input, whose value is 0 after the design stage, and
+  // the design-only actions), so policy.json drives the chosen design in
+  // `squama eval`, `render`, `gui` and `deploy`; joint_policy.json is all of it.
   auto write_policy = [&](const fs::path& file) {
-    write_file_atomic(file, policy_json(st.ac, st.obs_norm, o.action, o.observation_layout).dump(1) + "\n");
+    if (!joint) {
+      write_file_atomic(file, policy_json(st.ac, st.obs_norm, o.action, o.observation_layout).dump(1) + "\n");
+      return;
+    }
+    ObsNormalizer n = st.obs_norm;
+    const Eigen::Index k = n.stats.mean.size() - 1;
+    n.stats.mean = Eigen::VectorXd(st.obs_norm.stats.mean.tail(k));
+    n.stats.var = Eigen::VectorXd(st.obs_norm.stats.var.tail(k));
+    n.fixed.erase(n.fixed.begin());
+    write_file_atomic(file, policy_json(sub_actor_critic(st.ac, 1, task_actions), n, o.action, o.observation_layout)
+                                    .dump(1) +
+                                "\n");
+    ActionScaling raw;
+    raw.scale.assign(static_cast<size_t>(actions), 1.0);
+    raw.offset.assign(static_cast<size_t>(actions), 0.0);
+    write_file_atomic(fs::path(file).parent_path() / ("joint_" + fs::path(file).filename().string()),
+                      policy_json(st.ac, st.obs_norm, raw, nlohmann::json::array()).dump(1) + "\n");
   };
   auto write_outputs = [&](const std::vector<EnvSlot>& slots) {
     write_file_atomic(dir / "design_history.csv", codesign_history_csv(p, out.history));
@@ -228,6 +259,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
       if (replay && !method->replayable()) d = cached[static_cast<size_t>(round)].orientation;
       else d = free.embed(method->propose(1, rng).at(0));
     }
+    if (joint && replay) d = cached[static_cast<size_t>(round)].orientation;  // chosen by the policy of its round
     CodesignRecord rec;
     if (replay) {
       rec = cached[static_cast<size_t>(round)];
@@ -240,7 +272,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
     }
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<EnvSlot> slots =
-        make_env_slots(cfg.envs, o.ppo.seed * 1'000'033ULL + static_cast<std::uint64_t>(round), [&] { return make_env(d); });
+        make_env_slots(cfg.envs, o.ppo.seed * 1'000'033ULL + static_cast<std::uint64_t>(round), [&] { return task_env(d); });
     const int iterations = share(round);
     if (!info.shared) {
       // A new controller, trained from scratch on this design alone.
@@ -254,6 +286,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
     train_steps = st.control_steps;
     iterations_here += iterations;
     const Evaluation ev = score_design(d);
+    if (joint) d = chosen;
     rec.round = round;
     rec.orientation = d;
     rec.eval = ev.summary;

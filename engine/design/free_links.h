@@ -17,6 +17,7 @@ class FreeLinks {
       if (i >= p.design.frozen.size() || !p.design.frozen[i]) index_.push_back(static_cast<int>(i));
   }
   int size() const { return static_cast<int>(index_.size()); }
+  const std::vector<int>& indices() const { return index_; }
   bool empty() const { return index_.empty(); }
   // The project's design with the free links set from x.
   std::vector<double> embed(const std::vector<double>& x) const {

@@ -47,3 +47,25 @@ double critic_value(const ActorCritic& ac, const double* obs, ActWorkspace& ws) 
 }
 
 }  // namespace squama
+
+namespace squama {
+
+ActorCritic sub_actor_critic(const ActorCritic& ac, int drop, int keep) {
+  std::vector<int> hidden(ac.actor.sizes.begin() + 1, ac.actor.sizes.end() - 1);
+  ActorCritic out = make_actor_critic(ac.observations() - drop, keep, hidden);
+  auto copy = [&](const MlpLayout& from, const MlpLayout& to) {
+    for (int l = 0; l < from.layers(); ++l) {
+      ConstWeights w(ac.params.data() + from.w_off[l], from.sizes[l + 1], from.sizes[l]);
+      Eigen::Map<Eigen::MatrixXd> v(out.params.data() + to.w_off[l], to.sizes[l + 1], to.sizes[l]);
+      const int first_in = l == 0 ? drop : 0;
+      v = w.block(0, first_in, to.sizes[l + 1], to.sizes[l]);  // output rows: the first ones
+      for (int o = 0; o < to.sizes[l + 1]; ++o) out.params[to.b_off[l] + o] = ac.params[from.b_off[l] + o];
+    }
+  };
+  copy(ac.actor, out.actor);
+  copy(ac.critic, out.critic);
+  for (int j = 0; j < keep; ++j) out.params[out.log_std_off + j] = ac.params[ac.log_std_off + j];
+  return out;
+}
+
+}  // namespace squama

@@ -32,6 +32,12 @@ ActorCritic make_actor_critic(int observations, int actions, const std::vector<i
 // the actor output, 1 on the critic output; zero biases and log_std.
 void init_actor_critic(ActorCritic& ac, Rng& rng);
 
+// The same networks without their first `drop_inputs` inputs and with only
+// the first `keep_actions` actions: what remains of a joint design-and-
+// control policy when its dropped inputs are 0 (the design-stage flag in the
+// control stage), so the result computes exactly the same kept actions.
+ActorCritic sub_actor_critic(const ActorCritic& ac, int drop_inputs, int keep_actions);
+
 // log N(a; mean, exp(log_std)) summed over the action dimensions.
 double gaussian_log_prob(const double* a, const double* mean, const double* log_std, int n);
 

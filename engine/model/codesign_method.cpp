@@ -18,6 +18,8 @@ const std::vector<CodesignMethodInfo>& codesign_methods() {
        "paper's BO + RL: global BO proposals, a controller per design from scratch"},
       {CodesignMethod::random_rl, "random_rl", "random", false, "uniform designs, a controller per design from scratch"},
       {CodesignMethod::fixed_rl, "fixed_rl", "", true, "the start design only, one controller, the whole budget"},
+      {CodesignMethod::bodygen_mlp, "bodygen_mlp", "", true,
+       "joint design and control (BodyGen-MLP): a design stage opens every episode, one PPO, the whole budget"},
   };
   return table;
 }

@@ -11,6 +11,9 @@
 //                  controller from scratch on an equal share of the budget
 //   random_rl      the same with uniform designs
 //   fixed_rl       the start design only, one controller, the whole budget
+//   bodygen_mlp    joint design and control (BodyGen / Transform2Act with the
+//                  same MLP): each episode opens with a design stage in which
+//                  the policy sets the orientations; one PPO, the whole budget
 #pragma once
 
 #include <string>
@@ -18,7 +21,7 @@
 
 namespace squama {
 
-enum class CodesignMethod { trust_region, bo_shared, random_shared, command, bo_rl, random_rl, fixed_rl };
+enum class CodesignMethod { trust_region, bo_shared, random_shared, command, bo_rl, random_rl, fixed_rl, bodygen_mlp };
 
 struct CodesignMethodInfo {
   CodesignMethod method;

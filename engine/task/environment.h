@@ -7,6 +7,8 @@
 // one target pending unless it ended on an arrival.
 #pragma once
 
+#include <vector>
+
 #include "engine/learn/rng.h"
 
 namespace squama {
@@ -39,6 +41,11 @@ class Environment {
   // sin d_i): inputs in [-1, 1] that a learner scales by a fixed rule, never
   // by running statistics (ObsNormalizer::fixed).
   virtual int design_inputs() const { return 0; }
+
+  // The design (scale orientation [rad] per link) of the episodes started by
+  // later reset() calls. Returns false when this environment's design is
+  // fixed at construction (the default).
+  virtual bool set_design(const std::vector<double>& /*orientation*/) { return false; }
 
   // Starts an episode (new targets drawn from rng).
   virtual void reset(Rng& rng) = 0;

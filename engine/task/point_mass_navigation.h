@@ -9,6 +9,9 @@
 // for the co-design tests).
 #pragma once
 
+#include <functional>
+#include <vector>
+
 #include "engine/task/environment.h"
 #include "engine/util/vec2.h"
 
@@ -17,6 +20,16 @@ namespace squama {
 class PointMassNavigation final : public Environment {
  public:
   explicit PointMassNavigation(double force_gain = 1.0) : gain_(force_gain) {}
+  // A stand-in with a design: the force gain is gain_of_design(design), and
+  // set_design() changes it for later episodes.
+  using GainOfDesign = std::function<double(const std::vector<double>&)>;
+  PointMassNavigation(GainOfDesign gain_of_design, const std::vector<double>& design)
+      : gain_(gain_of_design(design)), gain_of_design_(std::move(gain_of_design)) {}
+  bool set_design(const std::vector<double>& design) override {
+    if (!gain_of_design_) return false;
+    gain_ = gain_of_design_(design);
+    return true;
+  }
   int observation_size() const override { return 4; }
   int action_size() const override { return 2; }
   double control_period() const override { return 0.1; }
@@ -29,6 +42,7 @@ class PointMassNavigation final : public Environment {
  private:
   void new_goal(Rng& rng);
   double gain_ = 1.0;
+  GainOfDesign gain_of_design_;
   Vec2 pos_, vel_, goal_;
   double t_ = 0, goal_start_ = 0, distance_ = 0;
   int steps_ = 0;

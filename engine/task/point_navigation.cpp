@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/util/check.h"
+
 namespace squama {
 
 PointNavigation::PointNavigation(const SimModel& model, const std::vector<double>& orientation,
@@ -30,6 +32,12 @@ void PointNavigation::new_target(Rng& rng) {
   target_ = head() + target_distance_ * Vec2{std::cos(phi), std::sin(phi)};
   target_start_ = sim_.time();
   distance_ = target_distance_;
+}
+
+bool PointNavigation::set_design(const std::vector<double>& orientation) {
+  SQUAMA_ASSERT(orientation.size() == orientation_.size(), "one orientation per link");
+  orientation_ = orientation;
+  return true;
 }
 
 void PointNavigation::reset(Rng& rng) {

@@ -34,6 +34,7 @@ class PointNavigation final : public Environment {
   int design_inputs() const override { return 2 * links_; }
   double control_period() const override { return dt_; }
   double body_length() const override { return body_length_; }
+  bool set_design(const std::vector<double>& orientation) override;
   void reset(Rng& rng) override;
   void observe(double* obs) const override;
   StepResult step(const double* action, Rng& rng) override;

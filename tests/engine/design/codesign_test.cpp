@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "engine/design/codesign.h"
+#include "engine/learn/policy_json.h"
 #include "engine/task/point_mass_navigation.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
@@ -22,7 +23,9 @@ namespace {
 double gain(double d) { return 0.25 + 0.75 * 0.5 * (1.0 + std::cos(d - 2.0)); }
 
 DesignEnvFactory stand_in() {
-  return [](const std::vector<double>& d) { return std::make_unique<PointMassNavigation>(gain(d[0])); };
+  return [](const std::vector<double>& d) {
+    return std::make_unique<PointMassNavigation>([](const std::vector<double>& x) { return gain(x[0]); }, d);
+  };
 }
 
 Project one_link() {
@@ -99,7 +102,7 @@ TEST_CASE("codesign: a stopped run resumes to the uninterrupted result") {
 
 TEST_CASE("codesign: every method spends the same training budget, and evaluation steps are counted") {
   // 6 designs x 1 iteration + 2 warm-up = 8 iterations of 512 control steps.
-  for (const char* m : {"trust_region", "bo_shared", "random_shared", "bo_rl", "random_rl", "fixed_rl"}) {
+  for (const char* m : {"trust_region", "bo_shared", "random_shared", "bo_rl", "random_rl", "fixed_rl", "bodygen_mlp"}) {
     INFO(m);
     CodesignOptions o = options(m, 6, std::string("codesign_budget_") + m);
     o.warmup_iterations = 2;
@@ -115,7 +118,7 @@ TEST_CASE("codesign: every method spends the same training budget, and evaluatio
       CHECK(r.history[1].control_steps == 4 * 512);
       CHECK(r.history[2].control_steps == 5 * 512);
       for (const CodesignRecord& rec : r.history) CHECK(rec.refreshed.empty());
-    } else if (std::string(m) != "fixed_rl") {
+    } else if (std::string(m) != "fixed_rl" && std::string(m) != "bodygen_mlp") {
       CHECK(r.history[0].control_steps == 3 * 512);  // the warm-up on the start design
       for (size_t i = 1; i < r.history.size(); ++i) CHECK(r.history[i].refreshed.size() >= 1);  // the incumbent re-scored
     }
@@ -151,4 +154,25 @@ TEST_CASE("codesign: unknown and ambiguous method names are user errors listing 
                     Catch::Contains("ambiguous") && Catch::Contains("bo_shared"));
   CHECK_THROWS_WITH(run_codesign(one_link(), stand_in(), options("command", 2, "codesign_bad")),
                     Catch::Contains("needs the program"));
+}
+
+TEST_CASE("codesign: BodyGen-MLP's policy chooses the design in a design stage and learns to favour strong ones") {
+  // One PPO over episodes that open with a design stage: the design of each
+  // row is what the deterministic policy chooses then. The stand-in's gain
+  // is best at d = 2 rad; the start (5 rad) is the worst region.
+  CodesignOptions o = options("bodygen_mlp", 30, "codesign_bodygen");
+  o.action = joint_limit_scaling({-1.0, -1.0}, {1.0, 1.0});
+  const CodesignResult r = run_codesign(one_link(), stand_in(), o);
+  REQUIRE(r.history.size() == 30);
+  CHECK(r.history.back().control_steps == 30 * 512);
+  const CodesignRecord& best = r.history[static_cast<size_t>(r.best)];
+  INFO("best design " << best.orientation[0] << " rad (gain " << gain(best.orientation[0]) << "), return " << best.score);
+  CHECK(gain(r.history.back().orientation[0]) > gain(5.0) + 0.2);  // the policy moved the design toward strong ones
+  // policy.json is the task controller (the point mass's 4 inputs, 2 actions),
+  // joint_policy.json the whole joint policy (the stage input in front).
+  const Policy control = load_policy((fs::path(o.out_dir) / "policy.json").string());
+  const Policy whole = load_policy((fs::path(o.out_dir) / "joint_policy.json").string());
+  CHECK(control.ac.observations() == 4);
+  CHECK(control.ac.actions() == 2);
+  CHECK(whole.ac.observations() == 5);
 }
