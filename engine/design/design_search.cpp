@@ -268,11 +268,29 @@ class Search {
     expect("seed", o_.seed);
     expect("batch", o_.batch);
     if (method_name_ == "nlopt") expect("nlopt_algorithm", o_.settings.nlopt_algorithm);
-    for (const auto& r : j.at("records")) {
+    const std::string file = checkpoint_file_.string();
+    if (!j.contains("records") || !j["records"].is_array())
+      throw UserError(file + ": records: expected an array of evaluations (what squama design writes)");
+    for (size_t k = 0; k < j["records"].size(); ++k) {
+      const nlohmann::json& r = j["records"][k];
+      const std::string at = fmt::format("{}: records[{}]", file, k);
       Cached c;
-      c.orientation = r.at("orientation_rad").get<std::vector<double>>();
-      if (!r.at("score").is_null()) c.score = r.at("score").get<double>();
-      c.wall = r.value("wall_seconds", 0.0);
+      if (!r.is_object() || !r.contains("orientation_rad") || !r["orientation_rad"].is_array() ||
+          r["orientation_rad"].size() != p_.links.size())
+        throw UserError(fmt::format("{}.orientation_rad: expected {} numbers (one per link)", at, p_.links.size()));
+      for (const nlohmann::json& v : r["orientation_rad"]) {
+        if (!v.is_number() || !std::isfinite(v.get<double>()))
+          throw UserError(fmt::format("{}.orientation_rad: expected finite numbers, found {}", at, v.dump()));
+        c.orientation.push_back(v.get<double>());
+      }
+      if (!r.contains("score") || !(r["score"].is_null() || r["score"].is_number()))
+        throw UserError(fmt::format("{}.score: expected a number or null (diverged), found {}", at,
+                                    r.contains("score") ? r["score"].dump() : "nothing"));
+      if (!r["score"].is_null()) c.score = r["score"].get<double>();
+      if (c.score && !std::isfinite(*c.score)) throw UserError(at + ".score: expected a finite number");
+      const nlohmann::json wall = r.value("wall_seconds", nlohmann::json(0.0));
+      if (!wall.is_number()) throw UserError(at + ".wall_seconds: expected a number");
+      c.wall = wall.get<double>();
       cache_.push_back(std::move(c));
     }
     resumed_ = static_cast<int>(cache_.size());

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "engine/util/atomic_file.h"
@@ -137,4 +138,33 @@ TEST_CASE("codesign cli: two rounds write a run folder with the best design and 
   auto open_loop = run_squama("codesign " + turning() + " --designs 2 --out " + q(out / "x"));
   CHECK(open_loop.exit_code == 2);
   CHECK(open_loop.output.find("point_navigation") != std::string::npos);
+}
+
+TEST_CASE("design cli: a tampered checkpoint is a located user error, never an internal one") {
+  const fs::path out = squama::test::temp_dir("design_cli_tampered");
+  const std::string spin = q(squama::test::project_path("three_link_spin.toml"));
+  REQUIRE(run_squama("design " + spin + " --evaluations 3 --out " + q(out)).exit_code == 0);
+  const std::string good = squama::read_file(out / "checkpoint.json");
+  struct Case {
+    const char* what;
+    std::function<void(nlohmann::json&)> tamper;
+    const char* message;
+  };
+  for (const Case& c : {Case{"string score", [](nlohmann::json& j) { j["records"][1]["score"] = "high"; },
+                             "records[1].score: expected a number or null"},
+                        Case{"missing orientation", [](nlohmann::json& j) { j["records"][0].erase("orientation_rad"); },
+                             "records[0].orientation_rad: expected 3 numbers"},
+                        Case{"short orientation", [](nlohmann::json& j) { j["records"][2]["orientation_rad"] = {1.0}; },
+                             "records[2].orientation_rad: expected 3 numbers"},
+                        Case{"records not an array", [](nlohmann::json& j) { j["records"] = 7; },
+                             "records: expected an array"}}) {
+    INFO(c.what);
+    nlohmann::json j = nlohmann::json::parse(good);
+    c.tamper(j);
+    squama::write_file_atomic(out / "checkpoint.json", j.dump());
+    auto r = run_squama("design " + spin + " --evaluations 3 --resume --out " + q(out));
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("checkpoint.json: " + std::string(c.message)) != std::string::npos);
+    CHECK(r.output.find("json.exception") == std::string::npos);
+  }
 }
