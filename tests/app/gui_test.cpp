@@ -56,10 +56,9 @@ TEST_CASE("gui: the workbench frame shows the rest pose and tracks validation of
 }
 
 TEST_CASE("gui: the GLFW window opens, draws and closes under xvfb-run") {
-  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) {
-    WARN("xvfb-run not available: GLFW smoke test skipped");
-    return;
-  }
+  // scripts/setup installs xvfb: its absence is a failure, not a skip.
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)
+    FAIL("xvfb-run not found (scripts/setup installs xvfb): the GLFW window cannot be tested");
   fs::path dir = test::temp_dir("gui_window");
   fs::path shot = dir / "window.png";
   // Under ASan, Mesa's GLX driver is dlclose'd before LeakSanitizer runs, so

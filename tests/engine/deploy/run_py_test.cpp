@@ -26,9 +26,10 @@ Project snake() {
   return read_project(test::data_path("deploy/calibrated_snake.toml").string(), lib);
 }
 
+// scripts/setup installs python3: its absence is a failure, not a skip.
 bool have_python() {
   static bool ok = std::system("python3 -c pass >/dev/null 2>&1") == 0;
-  if (!ok) WARN("python3 not found: skipping the run.py dry-run checks");
+  if (!ok) FAIL("python3 not found (scripts/setup installs it): the run.py dry-run checks cannot run");
   return ok;
 }
 
