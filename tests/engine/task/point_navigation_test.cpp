@@ -48,9 +48,24 @@ TEST_CASE("point navigation: the reward sums to progress in body lengths plus ar
   const double a[2] = {1.0, -1.0}, b[2] = {-1.0, 1.0};
   for (int k = 0; k < 8; ++k) total += env->step(k % 2 ? a : b, rng).reward;
   const double now = norm(pn.target() - pn.head());
-  const int reached = env->metrics().targets_reached;
-  if (reached == 0) CHECK(total == Approx((start - now) / 0.3).margin(1e-9));
+  REQUIRE(env->metrics().targets_reached == 0);  // no arrival: the sum is the progress alone
+  CHECK(total == Approx((start - now) / 0.3).margin(1e-9));
   CHECK(env->metrics().seconds == Approx(4.0));
+
+  // A target placed inside the arrival radius is reached at the first step:
+  // that step earns its progress plus the +1 arrival bonus, and a new target appears.
+  NavigationProblem q = nav();
+  q.project.task.target_distance = 0.01;  // arrival radius 0.05
+  auto near_env = q.make_env();
+  auto& near = static_cast<PointNavigation&>(*near_env);
+  Rng rng2(4);
+  near_env->reset(rng2);
+  const Vec2 old_target = near.target();
+  const double zero[2] = {0.0, 0.0};
+  const double reward = near_env->step(zero, rng2).reward;
+  CHECK(near_env->metrics().targets_reached == 1);
+  CHECK(reward == Approx((0.01 - norm(old_target - near.head())) / 0.3 + 1.0).margin(1e-9));
+  CHECK(norm(near.target() - old_target) > 1e-6);
 }
 
 TEST_CASE(
