@@ -94,7 +94,7 @@ std::string comparison_markdown(const std::vector<ComparisonRun>& runs, const st
   const size_t evaluations = runs.empty() ? 0 : runs.front().result.history.size();
   std::string out = fmt::format(
       "Best `{}` after {} evaluations (the project's design first), over {} seed(s) per method; "
-      "\"to target\": evaluations until within 5% of the best of all runs ({}).\n\n",
+      "\"to target\": evaluations until a run scores {} or more (within 5% of the best of all runs).\n\n",
       objective, evaluations, s.empty() ? 0 : s.front().runs, num(comparison_target(runs)));
   out += "| method | runs | best (mean ± std) | min | max | evaluations to target | wall s per run |\n";
   out += "| --- | --- | --- | --- | --- | --- | --- |\n";
