@@ -46,7 +46,8 @@ void add_codesign_command(CLI::App& app) {
   cmd->add_option("--eval-episodes", o->eval_episodes, "Episodes scoring each design (default: [optimizer] eval_episodes)");
   cmd->add_option("--seed", o->seed, "Random seed (default: [optimizer] seed)");
   cmd->add_option("--workers", o->workers, "Rollout threads (default: [optimizer] workers, 0 = cores)");
-  cmd->add_option("--out", o->out, "Output directory")->required();
+  cmd->add_option("--out", o->out, "Output directory")
+      ->transform(output_path())->required();
   cmd->add_flag("--resume", o->resume, "Continue from OUT/checkpoint.json (same options)");
   cmd->add_option("--scales", o->scales_dir, "Scale library directory");
   cmd->callback([o] {

@@ -19,7 +19,9 @@ void add_deploy_command(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("deploy", "Write a servo deployment bundle (LX-16A) for a project");
   cmd->add_option("project", opt->project, "Project TOML file")->required();
-  cmd->add_option("--out", opt->out, "Bundle directory (created or replaced)")->required();
+  cmd->add_option("--out", opt->out, "Bundle directory (created or replaced)")
+      ->transform(output_path())
+      ->required();
   cmd->add_option("--design", opt->deploy.design_file,
                   "Design JSON {\"orientation_deg\": [...]} (default: the project's [design])");
   cmd->add_option("--policy", opt->deploy.policy_file,

@@ -145,7 +145,8 @@ void add_design_command(CLI::App& app) {
       ->check(CLI::Range(1, 64));
   cmd->add_option("--seed", o->seed, "Random seed (default: [optimizer] seed)");
   cmd->add_option("--workers", o->workers, "Simulation threads (default: [optimizer] workers, 0 = cores)");
-  cmd->add_option("--out", o->out, "Output directory")->required();
+  cmd->add_option("--out", o->out, "Output directory")
+      ->transform(output_path())->required();
   cmd->add_flag("--resume", o->resume, "Continue from OUT/checkpoint.json (same method, seed and batch)");
   cmd->add_option("--scales", o->scales_dir, "Scale library directory");
   cmd->callback([o] {

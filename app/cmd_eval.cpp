@@ -30,7 +30,8 @@ void add_eval_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opt->seed, "Seed of the targets")->capture_default_str();
-  cmd->add_option("--out", opt->out, "Output directory")->required();
+  cmd->add_option("--out", opt->out, "Output directory")
+      ->transform(output_path())->required();
   cmd->add_option("--scales", opt->scales_dir, "Scale library directory");
   cmd->callback([opt] {
     if (opt->policy.empty() && opt->baseline.empty())

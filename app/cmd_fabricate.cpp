@@ -20,7 +20,8 @@ void add_fabricate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("fabricate", "Chassis, scale parts, assembly and bill of materials");
   cmd->add_option("project", opt->project, "Project TOML file");
   cmd->add_option("--design", opt->design, "Design JSON {\"orientation_deg\": [...]} (default: the project's [design])");
-  cmd->add_option("--out", opt->out, "Output directory");
+  cmd->add_option("--out", opt->out, "Output directory")
+      ->transform(output_path());
   cmd->add_option("--scales", opt->scales_dir, "Scale library directory (default: shipped scales/)");
   cmd->add_option("--write-source-meshes", opt->source_meshes,
                   "Regenerate the shipped part meshes (scale_sawtooth, scale_pad, servo_lx16a) into DIR");

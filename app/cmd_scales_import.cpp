@@ -59,7 +59,8 @@ void add_scales_import_command(CLI::App& scales) {
   cmd->add_option("measurements", opt->csv,
                   "CSV with header direction_deg,normal_load_n,friction_force_n,trial")->required();
   cmd->add_option("--id", opt->import.id, "Scale id; also the file name ID.toml")->required();
-  cmd->add_option("--out-dir", opt->out_dir, "Scale library directory (default: shipped scales/)");
+  cmd->add_option("--out-dir", opt->out_dir, "Scale library directory (default: shipped scales/)")
+      ->transform(output_path());
   cmd->add_option("--footprint-mm", opt->footprint, "Scale footprint length and width in mm (default 10 10)")
       ->expected(2);
   cmd->add_option("--description", opt->import.description, "Description (default: generated)");

@@ -29,7 +29,8 @@ void add_simulate_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--sample-rate", opt->sample_rate, "Trajectory rows per simulated second")
       ->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--out", opt->out, "Output directory")->required();
+  cmd->add_option("--out", opt->out, "Output directory")
+      ->transform(output_path())->required();
   cmd->add_option("--scales", opt->scales_dir, "Scale library directory");
   cmd->callback([opt] {
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));

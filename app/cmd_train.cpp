@@ -33,7 +33,8 @@ void add_train_command(CLI::App& app) {
       ->required()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str();
-  cmd->add_option("--out", opt->out, "Output directory")->required();
+  cmd->add_option("--out", opt->out, "Output directory")
+      ->transform(output_path())->required();
   cmd->add_option("--workers", opt->workers, "Rollout threads (default: number of cores)");
   cmd->add_option("--eval-episodes", opt->eval_episodes, "Episodes for eval.json")
       ->capture_default_str()

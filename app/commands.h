@@ -7,6 +7,18 @@
 
 namespace squama::app {
 
+// --out and --out-dir: never empty (an unset shell variable would write into
+// / or into the shipped data); "DIR/" is "DIR".
+inline CLI::Validator output_path() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        if (s.empty()) return "must not be empty (an unset shell variable?): give a file or directory";
+        while (s.size() > 1 && s.back() == '/') s.pop_back();
+        return "";
+      },
+      "PATH");
+}
+
 void add_check_command(CLI::App& app);
 void add_scales_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);

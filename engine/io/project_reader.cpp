@@ -8,6 +8,7 @@
 #include "engine/io/did_you_mean.h"
 #include "engine/io/toml_table.h"
 #include "engine/model/topology.h"
+#include "engine/friction/friction_polygon.h"
 #include "engine/model/codesign_method.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
@@ -61,10 +62,17 @@ void read_links(TomlTable& root, Project& p, const ScaleLibrary& scales) {
     if (l.name.empty()) t.fail("name", "must not be empty");
     if (!seen.insert(l.name).second)
       t.fail("name", fmt::format("duplicate link name '{}'", l.name));
-    l.length = t.positive("length");
-    l.width = t.positive("width");
-    l.height = t.positive_or("height", l.width);
-    l.mass = t.positive("mass");
+    // Bounds a rigid body simulator can integrate (0.1 mm .. 100 m, 1 mg .. 10 t):
+    // a mass of 5e-324 or a length of 1e308 gives Simbody a NaN inertia.
+    auto bounded = [&](const std::string& key, double v, double lo, double hi, const char* unit) {
+      if (v < lo || v > hi)
+        t.fail(key, fmt::format("must be within {} .. {} {} (got {})", lo, hi, unit, v));
+      return v;
+    };
+    l.length = bounded("length", t.positive("length"), 1e-4, 100.0, "m");
+    l.width = bounded("width", t.positive("width"), 1e-4, 100.0, "m");
+    l.height = bounded("height", t.positive_or("height", l.width), 1e-4, 100.0, "m");
+    l.mass = bounded("mass", t.positive("mass"), 1e-6, 1e4, "kg");
     l.scale = t.string("scale");
     if (!scales.find(l.scale))
       t.fail("scale", fmt::format("unknown scale type '{}'{}; the library ({}) has: {}", l.scale,
@@ -138,14 +146,15 @@ void read_joints(TomlTable& root, Project& p) {
   }
 }
 
-void read_simulation(TomlTable& root, Project& p) {
+void read_simulation(TomlTable& root, Project& p, const ScaleLibrary& scales) {
   auto t = root.subtable("simulation");
   if (!t) return;
   SimulationSettings& s = p.sim;
   s.mode = t->choice_or("mode", {"planar", "contact"}, "planar") == "planar" ? SimMode::planar
                                                                             : SimMode::contact;
   s.time_step = t->positive_or("time_step", s.time_step);
-  if (s.time_step > 0.01) t->fail("time_step", fmt::format("must be <= 0.01 s (got {})", s.time_step));
+  if (s.time_step > 0.01 || s.time_step < 1e-5)
+    t->fail("time_step", fmt::format("must be within 1e-5 .. 0.01 s (got {})", s.time_step));
   s.control_rate = t->positive_or("control_rate", s.control_rate);
   double steps = 1.0 / (s.control_rate * s.time_step);
   if (std::abs(steps - std::round(steps)) > 1e-6 || steps < 1)
@@ -153,9 +162,21 @@ void read_simulation(TomlTable& root, Project& p) {
                                         "time steps of {} s",
                                         s.control_rate, s.time_step));
   s.duration = t->positive_or("duration", s.duration);
+  if (s.duration / s.time_step > 1e8)
+    t->fail("duration", fmt::format("{} s at {} s steps is {:.3g} steps; at most 1e8 (hours of compute)", s.duration,
+                                    s.time_step, s.duration / s.time_step));
   s.gravity = t->positive_or("gravity", s.gravity);
   s.friction_eps = t->positive_or("friction_eps", s.friction_eps);
   s.friction_temperature = t->non_negative_or("friction_temperature", s.friction_temperature);
+  // The same bound the simulator enforces: above it the smoothed friction of
+  // some link's scale would do work (check and simulate accept the same projects).
+  for (const Link& l : p.links) {
+    const double most = max_dissipative_temperature(scales.at(l.scale).polygon);
+    if (s.friction_temperature > most)
+      t->fail("friction_temperature", fmt::format("{} is too large for scale '{}' of link '{}' (at most {:.6g} keeps "
+                                                  "friction dissipative)",
+                                                  s.friction_temperature, l.scale, l.name, most));
+  }
   s.max_speed = t->positive_or("max_speed", s.max_speed);
   s.contact_sinkage = t->positive_or("contact_sinkage", s.contact_sinkage);
   s.contact_damping_ratio = t->positive_or("contact_damping_ratio", s.contact_damping_ratio);
@@ -205,7 +226,11 @@ void read_design(TomlTable& root, Project& p) {
               fmt::format("has {} values but the robot has {} links ({}); give one orientation "
                           "per link, in link order",
                           o->size(), n, quoted_list(link_names(p))));
-    for (size_t i = 0; i < n; ++i) p.design.orientation[i] = wrap_two_pi(deg_to_rad((*o)[i]));
+    for (size_t i = 0; i < n; ++i) {
+      if (std::abs((*o)[i]) > 1e6)
+        t->fail("orientation_deg", fmt::format("value {} ({} deg) must be within +-1e6 deg", i, (*o)[i]));
+      p.design.orientation[i] = wrap_two_pi(deg_to_rad((*o)[i]));
+    }
   }
   for (const std::string& name : t->strings_or("frozen", {})) {
     int i = p.link_index(name);
@@ -347,7 +372,7 @@ Project read_project_text(const std::string& text, const std::string& file,
   read_links(root, p, scales);
   read_joints(root, p);
   Topology topo = build_topology(p);
-  read_simulation(root, p);
+  read_simulation(root, p, scales);
   read_initial(root, p, topo);
   read_design(root, p);
   read_task(root, p);

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "engine/io/json_file.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
@@ -37,9 +39,27 @@ std::vector<int> layer_sizes(const std::string& file, const json& layers,
   std::vector<int> sizes;
   for (size_t l = 0; l < layers.size(); ++l) {
     const json& w = layers[l].at("weights");
-    if (!w.is_array() || w.empty() || !w[0].is_array())
+    if (!w.is_array() || w.empty() || !w[0].is_array() || w[0].empty() || w.size() > 65536 || w[0].size() > 65536)
       throw_user_error(file, 0, fmt::format("{}[{}].weights", where, l),
-                       "must be an array of rows");
+                       "must be a non-empty array of non-empty rows (at most 65536 x 65536)");
+    // Every row as long as the first, every entry a finite number (a short
+    // or empty row would be read past its end).
+    for (size_t o = 0; o < w.size(); ++o) {
+      const std::string at = fmt::format("{}[{}].weights[{}]", where, l, o);
+      if (!w[o].is_array() || w[o].size() != w[0].size())
+        throw_user_error(file, 0, at, fmt::format("must be an array of {} numbers, like row 0", w[0].size()));
+      for (const json& v : w[o])
+        if (!v.is_number() || !std::isfinite(v.get<double>()))
+          throw_user_error(file, 0, at, fmt::format("must hold finite numbers (found {})", v.dump()));
+    }
+    const json& b = layers[l].at("bias");
+    if (!b.is_array() || b.size() != w.size())
+      throw_user_error(file, 0, fmt::format("{}[{}].bias", where, l),
+                       fmt::format("must be an array of {} numbers (one per row)", w.size()));
+    for (const json& v : b)
+      if (!v.is_number() || !std::isfinite(v.get<double>()))
+        throw_user_error(file, 0, fmt::format("{}[{}].bias", where, l),
+                         fmt::format("must hold finite numbers (found {})", v.dump()));
     if (l == 0)
       sizes.push_back(int(w[0].size()));
     else if (int(w[0].size()) != sizes.back())
@@ -120,10 +140,19 @@ Policy read_policy_json(const std::string& file, const json& doc) {
     for (int i = 0; i < no; ++i) {
       out.obs_norm.stats.mean[i] = obs["mean"][i].get<double>();
       out.obs_norm.stats.var[i] = obs["var"][i].get<double>();
+      if (!std::isfinite(out.obs_norm.stats.mean[i]))
+        throw_user_error(file, 0, fmt::format("observation.mean[{}]", i), "must be finite");
+      if (!(out.obs_norm.stats.var[i] >= 0.0) || !std::isfinite(out.obs_norm.stats.var[i]))
+        throw_user_error(file, 0, fmt::format("observation.var[{}]", i),
+                         fmt::format("must be a finite variance >= 0 (got {})", out.obs_norm.stats.var[i]));
     }
     out.obs_norm.stats.count = obs.value("count", 1.0);
     out.obs_norm.clip = obs.at("clip").get<double>();
     out.obs_norm.epsilon = obs.value("epsilon", 1e-8);
+    if (!(out.obs_norm.clip > 0) || !std::isfinite(out.obs_norm.clip))
+      throw_user_error(file, 0, "observation.clip", "must be a finite number > 0");
+    if (!(out.obs_norm.epsilon >= 0) || !std::isfinite(out.obs_norm.epsilon))
+      throw_user_error(file, 0, "observation.epsilon", "must be a finite number >= 0");
     if (obs.contains("fixed")) {
       const json& f = obs["fixed"];
       if (!f.is_array() || int(f.size()) != no)
@@ -141,6 +170,10 @@ Policy read_policy_json(const std::string& file, const json& doc) {
         int(out.action.offset.size()) != out.ac.actions())
       throw_user_error(file, 0, "action",
                        fmt::format("scale and offset need {} values", out.ac.actions()));
+    for (int j = 0; j < out.ac.actions(); ++j)
+      if (!std::isfinite(out.action.scale[j]) || !std::isfinite(out.action.offset[j]) ||
+          !std::isfinite(out.ac.params[out.ac.log_std_off + j]))
+        throw_user_error(file, 0, "action", "scale, offset and log_std must be finite");
     return out;
   } catch (const json::exception& e) {
     throw_user_error(file, 0, "policy", e.what());

@@ -1,0 +1,78 @@
+// Inputs that used to crash squama, hang it, or damage files: each is now a
+// located user error (exit 2) and leaves the system as it was.
+#include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "engine/util/atomic_file.h"
+#include "test_paths.h"
+
+using squama::test::run_squama;
+namespace fs = std::filesystem;
+
+namespace {
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+}  // namespace
+
+TEST_CASE("hardening: a malformed policy is a located error in eval, never a crash") {
+  const fs::path dir = squama::test::temp_dir("hardening_policy");
+  const std::string nav = q(squama::test::data_path("projects/tiny_nav.toml"));
+  REQUIRE(run_squama("train " + nav + " --steps 2048 --workers 1 --out " + q(dir / "run")).exit_code == 0);
+  const nlohmann::json good = nlohmann::json::parse(squama::read_file(dir / "run" / "policy.json"));
+  struct Case {
+    const char* what;
+    std::function<void(nlohmann::json&)> tamper;
+    const char* message;
+  };
+  for (const Case& c :
+       {Case{"an empty weight row", [](nlohmann::json& j) { j["layers"][0]["weights"][3] = nlohmann::json::array(); },
+             "layers[0].weights[3]: must be an array of 12 numbers"},
+        Case{"a row one value short", [](nlohmann::json& j) { j["layers"][1]["weights"][1].erase(0); },
+             "layers[1].weights[1]: must be an array of 64 numbers"},
+        Case{"a short bias", [](nlohmann::json& j) { j["layers"][2]["bias"].erase(0); }, "layers[2].bias"},
+        Case{"a negative variance", [](nlohmann::json& j) { j["observation"]["var"][7] = -1.0; },
+             "observation.var[7]: must be a finite variance >= 0"},
+        Case{"a zero clip", [](nlohmann::json& j) { j["observation"]["clip"] = 0.0; }, "observation.clip"}}) {
+    INFO(c.what);
+    nlohmann::json j = good;
+    c.tamper(j);
+    squama::write_file_atomic(dir / "bad.json", j.dump());
+    auto r = run_squama("eval " + nav + " --policy " + q(dir / "bad.json") + " --episodes 1 --out " + q(dir / "ev"));
+    INFO(r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("bad.json") != std::string::npos);
+    CHECK(r.output.find(c.message) != std::string::npos);
+  }
+}
+
+TEST_CASE("hardening: outputs refuse empty paths and never replace a device") {
+  const std::string project = q(squama::test::project_path("three_link_square_rearward.toml"));
+  auto empty = run_squama("simulate " + project + " --seconds 0.1 --out ''");
+  CHECK(empty.exit_code == 2);
+  CHECK(empty.output.find("--out: must not be empty") != std::string::npos);
+  auto device = run_squama("render " + project + " --view topology --out /dev/null");
+  CHECK(device.exit_code == 2);
+  CHECK(device.output.find("/dev/null: exists and is not a regular file") != std::string::npos);
+  struct stat st {};
+  REQUIRE(::stat("/dev/null", &st) == 0);
+  CHECK(S_ISCHR(st.st_mode));  // still the device
+  // DIR/ is DIR.
+  const fs::path dir = squama::test::temp_dir("hardening_slash");
+  CHECK(run_squama("simulate " + project + " --seconds 0.1 --out " + q(dir.string() + "/")).exit_code == 0);
+  CHECK(fs::exists(dir / "summary.json"));
+}
+
+TEST_CASE("hardening: a design file that is a device is refused at once, not read forever") {
+  const std::string project = q(squama::test::project_path("three_link_square_rearward.toml"));
+  const auto t0 = std::chrono::steady_clock::now();
+  auto r = run_squama("simulate " + project + " --design /dev/zero --out " +
+                      q(squama::test::temp_dir("hardening_zero")));
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("/dev/zero: is not a regular file") != std::string::npos);
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 10.0);
+}
