@@ -17,6 +17,7 @@ only for a real bus.
   run.py [--port /dev/ttyUSB0]            play until Ctrl-C (servos are unloaded on exit)
   run.py --cycles N | --seconds T         bound the run
   run.py --dry-run OUT.bin --cycles 2     write the exact bytes instead of sending them
+                                         (without --cycles/--seconds: one gait period or control step)
   run.py --check                          read and print every servo's position, then exit
 
 Open loop (manifest "mode": "open_loop"): schedule.csv holds one period of the
@@ -333,6 +334,12 @@ def main():
     if manifest.get("format") != "squama-deploy-1":
         fail("manifest.json: unknown format %r" % manifest.get("format"))
     servos = [Servo(e) for e in manifest["servos"]]
+    closed = manifest["mode"] == "closed_loop"
+    if args.dry_run and args.cycles is None and args.seconds is None and not (closed and args.state_file):
+        # A dry run writes as fast as it can: unbounded, it would fill the disk.
+        args.cycles = 1
+        print("run.py: --dry-run without --cycles or --seconds plays one %s" %
+              ("control step" if closed else "gait period"), file=sys.stderr)
     bus = DryRunBus(args.dry_run) if args.dry_run else \
         SerialBus(args.port, manifest["bus"]["baud"], args.echo)
     if args.check:
@@ -340,7 +347,6 @@ def main():
             print("servo %d (%s): position %s" % (s.id, s.joint, bus.read_position(s)))
         return
     signal.signal(signal.SIGTERM, signal.default_int_handler)
-    closed = manifest["mode"] == "closed_loop"
     try:
         for s in servos:
             bus.send(packet(s.id, LOAD_OR_UNLOAD_WRITE, [1]))

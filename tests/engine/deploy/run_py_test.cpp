@@ -61,6 +61,8 @@ TEST_CASE("run.py: an open-loop dry run is byte-identical to the C++ stream, by 
   CHECK(dry_run(dir, "--cycles 2") == encode_open_loop_stream(s, servos, frames_for_cycles(s, 2)));
   CHECK(dry_run(dir, "--seconds 0.73") == encode_open_loop_stream(s, servos, frames_for_seconds(s, 0.73)));
   CHECK(dry_run(dir, "--cycles 0") == encode_open_loop_stream(s, servos, 0));
+  // Unbounded, a dry run would write until the disk fills: it plays one period.
+  CHECK(dry_run(dir, "") == encode_open_loop_stream(s, servos, frames_for_cycles(s, 1)));
 }
 
 TEST_CASE("run.py: positions read from schedule.csv are clamped to the servo's limits") {
