@@ -52,6 +52,24 @@ TEST_CASE("paper Fig. 2: isotropic displacement is below 10% of both anisotropic
   CHECK(dir > 0.1);  // real locomotion: a body length and more
 }
 
+// Direction, not only magnitude: directional scales drive the robot forward
+// (along its initial heading, +x), left-right scales to its left (+y).
+// Scales flipped by 180 deg would drive it backward; turned by 90 deg, the
+// wrong way sideways: both fail here.
+// PINS (measured 2026-12-15, 1 ms steps, 10 s): directional forward 0.15168 m,
+// left-right lateral +0.74941 m. A deliberate physics change that moves them
+// updates these numbers (and README's) in the same commit.
+TEST_CASE("paper Fig. 2: directional scales move the robot forward, left-right scales to its left (pinned)") {
+  const RunSummary dir = simulate(test::shipped_project("fig2_directional.toml"), 10).summary;
+  const RunSummary lr = simulate(test::shipped_project("fig2_left_right.toml"), 10).summary;
+  const Vec2 d = dir.final_com - dir.initial_com, l = lr.final_com - lr.initial_com;
+  INFO("directional (" << d.x << ", " << d.y << ") m, left-right (" << l.x << ", " << l.y << ") m");
+  CHECK(d.x == Approx(0.15168).epsilon(0.01));
+  CHECK(std::abs(d.y) < 0.1 * d.x);
+  CHECK(l.y == Approx(0.74941).epsilon(0.01));
+  CHECK(std::abs(l.x) < 0.05 * l.y);
+}
+
 TEST_CASE("paper Fig. 4: pushed boxes follow maximal dissipation and bend toward low friction") {
   Project p = test::shipped_project("fig4_boxes.toml");
   const double seconds = 2.0;
@@ -83,6 +101,8 @@ TEST_CASE("paper Sec. 8.2: rearward scales move the square-wave robot 5x farther
   RunSummary iso = simulate(test::shipped_project("three_link_square_iso.toml"), 10).summary;
   INFO("rearward forward " << rear.forward_distance << " m, isotropic " << iso.forward_distance << " m");
   CHECK(rear.forward_distance > 0.5);
+  // PIN (measured 2026-12-15): 1.4786 m forward in 10 s (README); update deliberately.
+  CHECK(rear.forward_distance == Approx(1.4786).epsilon(0.01));
   CHECK(rear.forward_distance > 5 * std::abs(iso.forward_distance));
   CHECK(rear.com_displacement > 5 * iso.com_displacement);
 }

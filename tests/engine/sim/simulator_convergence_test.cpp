@@ -21,7 +21,11 @@ RunSummary run(Project p, double dt, double seconds) {
   return run_open_loop(sim, seconds, 0.0).summary;
 }
 
-void check_converged(const Project& p, double seconds) {
+// PINS: `coarse_pin` and `fine_pin` are README's measured COM displacements
+// (m, 10 s) at the default step and at an eighth of it, held to 1%. A
+// deliberate change of the integrator or friction updates them and README in
+// the same commit.
+void check_converged(const Project& p, double seconds, double coarse_pin, double fine_pin) {
   const double h = p.sim.time_step;
   RunSummary coarse = run(p, h, seconds);
   RunSummary fine = run(p, h / 8, seconds);
@@ -30,22 +34,24 @@ void check_converged(const Project& p, double seconds) {
   CHECK(fine.com_displacement > 0.1);  // the gait really moves the robot
   CHECK(std::abs(coarse.com_displacement - fine.com_displacement) <= 0.02 * fine.com_displacement);
   CHECK(std::abs(coarse.heading_change - fine.heading_change) < 0.1);  // rad
+  CHECK(coarse.com_displacement == Approx(coarse_pin).epsilon(0.01));
+  CHECK(fine.com_displacement == Approx(fine_pin).epsilon(0.01));
 }
 
 }  // namespace
 
 TEST_CASE("simulator: 3-link +-90 deg square wave at the default step is within 2% of an 8x smaller step") {
   Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
-  check_converged(p, 10.0);
+  check_converged(p, 10.0, 1.4790, 1.4818);
 }
 
 TEST_CASE("simulator: 5-link travelling sine at the default step is within 2% of an 8x smaller step") {
   ChainSpec spec;
   spec.links = 5;
-  check_converged(make_chain_robot(spec), 10.0);
+  check_converged(make_chain_robot(spec), 10.0, 1.0860, 1.0720);
 }
 
 TEST_CASE("simulator: the Fig. 2 two-link robot at the default step is within 2% of an 8x smaller step") {
   Project p = read_project(test::project_path("fig2_directional.toml").string(), test::shipped_scales());
-  check_converged(p, 10.0);
+  check_converged(p, 10.0, 0.1517, 0.1528);
 }
