@@ -75,8 +75,9 @@ void add_scales_import_command(CLI::App& scales) {
     opt->import.footprint_width_mm = opt->footprint[1];
     opt->import.measurements = measurements_ref(opt->csv, out_dir);
     std::vector<DirectionStats> d = read_measurements(opt->csv);
-    write_file_atomic(target, measured_scale_toml(opt->import, d));
-    ScaleType s = read_scale_file(target);
+    const std::string text = measured_scale_toml(opt->import, d);
+    ScaleType s = read_scale_text(text, target);  // validated before anything is written
+    write_file_atomic(target, text);
     std::printf("wrote %s: %zu directions\n  mu     ", target.string().c_str(), d.size());
     for (double v : s.mu) std::printf(" %.3f", v);
     std::printf("\n  mu_std ");

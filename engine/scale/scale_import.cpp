@@ -43,6 +43,16 @@ struct Trial {
   std::string label;
 };
 
+// All errors in one message, at most 50 of them (a message a person reads,
+// not megabytes) and how many more there were.
+[[noreturn]] void throw_errors(std::vector<std::string> errors, const std::string& file) {
+  constexpr size_t kShown = 50;
+  const size_t more = errors.size() > kShown ? errors.size() - kShown : 0;
+  errors.resize(std::min(errors.size(), kShown));
+  if (more > 0) errors.push_back(fmt::format("{}: and {} more errors", file, more));
+  throw UserError(fmt::format("{}", fmt::join(errors, "\n")));
+}
+
 }  // namespace
 
 std::vector<DirectionStats> read_measurements(const std::string& file) {
@@ -53,6 +63,7 @@ std::vector<DirectionStats> read_measurements(const std::string& file) {
   };
   std::map<std::string, size_t> column;
   std::map<double, std::vector<Trial>> by_direction;
+  std::map<std::pair<double, std::string>, int> first_line;  // (direction, trial) -> line: duplicates in O(log n)
   std::string row;
   int line = 0;
   size_t fields = 0;
@@ -67,7 +78,7 @@ std::vector<DirectionStats> read_measurements(const std::string& file) {
       for (const auto& c : kColumns)
         if (!column.count(c))
           error(line, c, fmt::format("missing column; the header needs {}", fmt::join(kColumns, ",")));
-      if (!errors.empty()) throw UserError(fmt::format("{}", fmt::join(errors, "\n")));
+      if (!errors.empty()) throw_errors(errors, file);
       fields = f.size();
       continue;
     }
@@ -87,13 +98,19 @@ std::vector<DirectionStats> read_measurements(const std::string& file) {
       ok = false, error(line, "normal_load_n", fmt::format("must be > 0 N (got {})", load));
     if (number("friction_force_n", force) && force <= 0)
       ok = false, error(line, "friction_force_n", fmt::format("must be > 0 N, a magnitude (got {})", force));
+    if (ok && force / load > 10.0)
+      ok = false, error(line, "friction_force_n",
+                        fmt::format("friction / normal = {:.4g} is above 10 (a scale library coefficient is at most 10)",
+                                    force / load));
     const std::string& label = f[column["trial"]];
     if (label.empty()) ok = false, error(line, "trial", "must not be empty");
     if (!ok) continue;
     double key = std::fmod(std::round(std::fmod(dir, 360.0) * 1e6) / 1e6 + 360.0, 360.0);
-    for (const Trial& other : by_direction[key])
-      if (other.label == label)
-        error(line, "trial", fmt::format("trial '{}' at {} deg already given on line {}", label, key, other.line));
+    const auto [at, fresh] = first_line.emplace(std::make_pair(key, label), line);
+    if (!fresh) {
+      error(line, "trial", fmt::format("trial '{}' at {} deg already given on line {}", label, key, at->second));
+      continue;
+    }
     by_direction[key].push_back({force / load, line, label});
   }
   if (column.empty()) error(0, "", fmt::format("empty; expected the header {}", fmt::join(kColumns, ",")));
@@ -120,7 +137,7 @@ std::vector<DirectionStats> read_measurements(const std::string& file) {
                                               a, b, gap, kMaxGapDeg));
     }
   }
-  if (!errors.empty()) throw UserError(fmt::format("{}", fmt::join(errors, "\n")));
+  if (!errors.empty()) throw_errors(errors, file);
   return out;
 }
 
@@ -156,9 +173,13 @@ std::string measured_scale_toml(const ScaleImport& s, const std::vector<Directio
     for (double x : p) v.push_back(fmt::format("{:.6g}", x));
     return fmt::format("[{}]", fmt::join(v, ", "));
   };
-  auto quoted = [](const std::string& x) {
+  auto quoted = [](const std::string& x) {  // a TOML basic string: quotes, backslashes and control characters escaped
     std::string out = "\"";
-    for (char c : x) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    for (char c : x) {
+      if (c == '"' || c == '\\') out += std::string("\\") + c;
+      else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) out += fmt::format("\\u{:04X}", static_cast<unsigned char>(c));
+      else out += c;
+    }
     return out + "\"";
   };
   return fmt::format(

@@ -6,6 +6,7 @@
 
 #include "engine/io/did_you_mean.h"
 #include "engine/io/toml_table.h"
+#include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
 
 namespace squama {
@@ -19,6 +20,9 @@ FrictionProfile read_profile(TomlTable& t, const std::string& key, bool positive
   FrictionProfile p{};
   for (int k = 0; k < kProfilePoints; ++k) {
     bool ok = positive ? v[k] > 0 : v[k] >= 0;
+    if (ok && v[k] > 10.0)
+      t.fail(key, fmt::format("coefficient {} (at {} deg) must be at most 10 (got {}): no real scale grips harder", k + 1,
+                              45 * k, v[k]));
     if (!ok)
       t.fail(key, fmt::format("coefficient {} (at {} deg) must be {} 0 (got {})", k + 1, 45 * k,
                               positive ? ">" : ">=", v[k]));
@@ -30,7 +34,11 @@ FrictionProfile read_profile(TomlTable& t, const std::string& key, bool positive
 }  // namespace
 
 ScaleType read_scale_file(const fs::path& file) {
-  toml::table root = parse_toml_file(file.string());
+  return read_scale_text(read_file(file), file);
+}
+
+ScaleType read_scale_text(const std::string& text, const fs::path& file) {
+  toml::table root = parse_toml_text(text, file.string());
   TomlTable t(root, file.string(), "");
   ScaleType s;
   s.source_file = file.string();

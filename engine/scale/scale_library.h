@@ -28,5 +28,7 @@ class ScaleLibrary {
 
 // Reads one scale file. Throws UserError naming file:line and field.
 ScaleType read_scale_file(const std::filesystem::path& file);
+// The same for `text` that would be `file` (checked before it is written).
+ScaleType read_scale_text(const std::string& text, const std::filesystem::path& file);
 
 }  // namespace squama
