@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "engine/util/user_error.h"
 
 namespace squama {
@@ -14,12 +16,21 @@ json vec(const Eigen::VectorXd& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
 
+// A numeric vector of the expected size; finite values (non-negative with `non_negative`).
 void read_vec(const std::string& file, const json& j, const std::string& field,
-              Eigen::VectorXd& v) {
-  const auto x = j.get<std::vector<double>>();
-  if (x.size() != size_t(v.size()))
-    throw_user_error(file, 0, field, fmt::format("has {} values, expected {}", x.size(), v.size()));
-  v = Eigen::Map<const Eigen::VectorXd>(x.data(), v.size());
+              Eigen::VectorXd& v, bool non_negative = false) {
+  if (!j.is_array()) throw_user_error(file, 0, field, fmt::format("must be an array of {} numbers", v.size()));
+  if (j.size() != size_t(v.size()))
+    throw_user_error(file, 0, field, fmt::format("has {} values, expected {}", j.size(), v.size()));
+  for (size_t i = 0; i < j.size(); ++i) {
+    if (!j[i].is_number())
+      throw_user_error(file, 0, fmt::format("{}[{}]", field, i), fmt::format("must be a number (found {})", j[i].dump()));
+    const double x = j[i].get<double>();
+    if (!std::isfinite(x) || (non_negative && x < 0))
+      throw_user_error(file, 0, fmt::format("{}[{}]", field, i),
+                       fmt::format("must be a finite number{} (found {})", non_negative ? " >= 0" : "", x));
+    v[static_cast<Eigen::Index>(i)] = x;
+  }
 }
 
 json rms_json(const RunningMeanStd& s) {
@@ -28,8 +39,10 @@ json rms_json(const RunningMeanStd& s) {
 
 void read_rms(const std::string& file, const json& j, const std::string& field, RunningMeanStd& s) {
   read_vec(file, j.at("mean"), field + ".mean", s.mean);
-  read_vec(file, j.at("var"), field + ".var", s.var);
+  read_vec(file, j.at("var"), field + ".var", s.var, /*non_negative=*/true);
   s.count = j.at("count").get<double>();
+  if (!(s.count > 0) || !std::isfinite(s.count))
+    throw_user_error(file, 0, field + ".count", fmt::format("must be a finite count > 0 (found {})", s.count));
 }
 
 json config_json(const PpoConfig& c) {
@@ -93,10 +106,24 @@ void restore_checkpoint(const std::string& file, const json& doc, const PpoConfi
     s.iteration = doc.at("iteration").get<int>();
     s.control_steps = doc.at("control_steps").get<long long>();
     wall_seconds = doc.at("wall_seconds").get<double>();
+    // Consistency: every completed iteration is one batch of control steps, no
+    // more than the run's budget; Adam takes epochs x minibatches steps an iteration.
+    if (s.iteration < 0 || s.iteration > cfg.iterations())
+      throw_user_error(file, 0, "iteration", fmt::format("must be within 0 .. {} (found {})", cfg.iterations(), s.iteration));
+    if (s.control_steps != static_cast<long long>(s.iteration) * cfg.batch())
+      throw_user_error(file, 0, "control_steps",
+                       fmt::format("must be iteration x {} = {} (found {})", cfg.batch(),
+                                   static_cast<long long>(s.iteration) * cfg.batch(), s.control_steps));
+    if (!(wall_seconds >= 0) || !std::isfinite(wall_seconds))
+      throw_user_error(file, 0, "wall_seconds", "must be a finite number >= 0");
     read_vec(file, doc.at("params"), "params", s.ac.params);
     read_vec(file, doc.at("adam").at("m"), "adam.m", s.adam.m);
-    read_vec(file, doc.at("adam").at("v"), "adam.v", s.adam.v);
+    read_vec(file, doc.at("adam").at("v"), "adam.v", s.adam.v, /*non_negative=*/true);
     s.adam.t = doc["adam"].at("t").get<long>();
+    if (s.adam.t < 0 || s.adam.t != static_cast<long>(s.iteration) * cfg.epochs * cfg.minibatches)
+      throw_user_error(file, 0, "adam.t",
+                       fmt::format("must be iteration x epochs x minibatches = {} (found {})",
+                                   static_cast<long>(s.iteration) * cfg.epochs * cfg.minibatches, s.adam.t));
     read_rms(file, doc.at("obs_rms"), "obs_rms", s.obs_norm.stats);
     s.obs_norm.pin_fixed();
     read_rms(file, doc.at("return_rms"), "return_rms", s.rewards.stats);

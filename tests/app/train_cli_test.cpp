@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "engine/scene/palette.h"
@@ -94,4 +95,41 @@ TEST_CASE("eval cli: a project without point navigation is a user error") {
                       " --baseline zero --out " + q(squama::test::temp_dir("eval_cli_bad")));
   CHECK(r.exit_code == 2);
   CHECK(r.output.find("task.type") != std::string::npos);
+}
+
+TEST_CASE("train cli: a tampered checkpoint is refused naming the field, and nothing is overwritten") {
+  const fs::path out = squama::test::temp_dir("train_cli_tampered");
+  const std::string nav = "'" + squama::test::data_path("projects/tiny_nav.toml").string() + "'";
+  const std::string args = "train " + nav + " --steps 6144 --workers 1 --out '" + out.string() + "'";
+  auto first = run_squama("train " + nav + " --steps 6144 --workers 1 --out '" + out.string() + "'");
+  REQUIRE(first.exit_code == 0);
+  const std::string good = squama::read_file(out / "checkpoint.json");
+  const std::string policy = squama::read_file(out / "policy.json");
+  struct Case {
+    const char* what;
+    std::function<void(nlohmann::json&)> tamper;
+    const char* message;
+  };
+  for (const Case& c : {Case{"negative Adam step", [](nlohmann::json& j) { j["adam"]["t"] = -5; }, "adam.t: must be"},
+                        Case{"negative Adam variance", [](nlohmann::json& j) { j["adam"]["v"][3] = -1.0; },
+                             "adam.v[3]: must be a finite number >= 0"},
+                        Case{"iteration -1", [](nlohmann::json& j) { j["iteration"] = -1; }, "iteration: must be within"},
+                        Case{"control steps that do not match", [](nlohmann::json& j) { j["control_steps"] = 6144; },
+                             "control_steps: must be iteration x 2048"},
+                        Case{"negative observation variance", [](nlohmann::json& j) { j["obs_rms"]["var"][0] = -2.0; },
+                             "obs_rms.var[0]"}}) {
+    INFO(c.what);
+    nlohmann::json j = nlohmann::json::parse(good);
+    j["iteration"] = 2;  // a checkpoint part-way through the 3-iteration budget
+    j["control_steps"] = 2 * 2048;
+    j["adam"]["t"] = 2 * 10 * 32;
+    c.tamper(j);
+    squama::write_file_atomic(out / "checkpoint.json", j.dump());
+    auto r = run_squama(args + " --resume");
+    INFO(r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("checkpoint.json") != std::string::npos);
+    CHECK(r.output.find(c.message) != std::string::npos);
+    CHECK(squama::read_file(out / "policy.json") == policy);  // nothing was overwritten
+  }
 }
