@@ -76,3 +76,21 @@ TEST_CASE("hardening: a design file that is a device is refused at once, not rea
   CHECK(r.output.find("/dev/zero: is not a regular file") != std::string::npos);
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 10.0);
 }
+
+TEST_CASE("hardening: every command refuses an empty --out, and fabricate takes DIR/ as DIR") {
+  const std::string project = q(squama::test::project_path("three_link_square_rearward.toml"));
+  for (const std::string& args :
+       {"deploy " + project + " --out ''", "fabricate " + project + " --out ''", "eval " + project + " --out ''",
+        "scales import " + q(squama::test::data_path("measurements/sawtooth_pull.csv")) + " --id x --out-dir ''"}) {
+    INFO(args);
+    auto r = run_squama(args);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("must not be empty") != std::string::npos);
+  }
+  const fs::path dir = squama::test::temp_dir("hardening_fab") / "newdir";
+  auto fab = run_squama("fabricate " + q(squama::test::project_path("five_link_fab.toml")) + " --out " +
+                        q(dir.string() + "/"));
+  INFO(fab.output);
+  CHECK(fab.exit_code == 0);
+  CHECK(fs::exists(dir / "bom.json"));
+}
