@@ -14,7 +14,7 @@
 #include "engine/io/data_dir.h"
 #include "engine/io/project_writer.h"
 #include "engine/learn/evaluate.h"
-#include "engine/rollout/rollout.h"
+#include "engine/learn/rollout.h"
 #include "engine/task/navigation_problem.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"

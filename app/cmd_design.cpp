@@ -15,7 +15,7 @@
 #include "engine/io/design_file.h"
 #include "engine/io/project_reader.h"
 #include "engine/io/project_writer.h"
-#include "engine/rollout/rollout.h"
+#include "engine/learn/rollout.h"
 #include "engine/sim/simulator.h"
 #include "engine/task/open_loop_run.h"
 #include "engine/util/angles.h"

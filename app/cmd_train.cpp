@@ -9,7 +9,7 @@
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "engine/learn/train_run.h"
-#include "engine/rollout/rollout.h"
+#include "engine/learn/rollout.h"
 #include "engine/task/navigation_problem.h"
 
 namespace squama::app {

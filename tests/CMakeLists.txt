@@ -28,3 +28,8 @@ endfunction()
 squama_test_executable(squama_engine_tests engine squama_engine)
 squama_test_executable(squama_app_tests app squama_engine squama_gui)
 squama_test_executable(squama_fabrication_tests fabrication squama_fabrication)
+
+# Layers only point down (a script over the sources; it checks itself first).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME "layers: no include points up the tree (engine below app and fabrication, util/model/friction/sim/task/learn/design in order)"
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})

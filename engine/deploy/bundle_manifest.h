@@ -11,6 +11,7 @@
 #include "engine/deploy/gait_schedule.h"
 #include "engine/deploy/lx16a_protocol.h"
 #include "engine/model/project.h"
+#include "engine/task/observation_layout.h"
 
 namespace squama {
 
@@ -24,10 +25,5 @@ struct ManifestInputs {
 };
 
 nlohmann::json bundle_manifest(const ManifestInputs& in);
-
-// The policy's observation, block by block: [{"name", "size"}] (DESIGN.md: s = (cos d,
-// sin d, q, qdot, k)); k is the target in the head frame for point navigation, else empty.
-nlohmann::json observation_layout(const Project& project);
-int observation_size(const Project& project);
 
 }  // namespace squama

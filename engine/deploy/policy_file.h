@@ -7,7 +7,7 @@
 // where the optional "fixed" (0/1 per entry) is 1 (the design inputs); each layer computes
 // act(W x + b) with W stored row-major (one row per output, like torch.nn.Linear);
 // the joint reference is q_ref[j] = offset[j] + scale[j] * clip(a[j], -clip, clip) [rad],
-// then clamped to the joint limits. N = observation_size(project) (bundle_manifest.h),
+// then clamped to the joint limits. N = observation_size(project) (task/observation_layout.h),
 // J = number of joints. The deterministic actor mean is used (no sampling).
 #pragma once
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/learn/rng.h"
+#include "engine/util/rng.h"
 #include "engine/model/project.h"
 
 namespace squama {

@@ -11,7 +11,7 @@
 #include <limits>
 #include <vector>
 
-#include "engine/learn/rng.h"
+#include "engine/util/rng.h"
 #include "engine/model/project.h"
 
 namespace squama {

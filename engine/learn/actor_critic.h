@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/learn/mlp.h"
-#include "engine/learn/rng.h"
+#include "engine/util/rng.h"
 
 namespace squama {
 

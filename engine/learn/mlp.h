@@ -11,7 +11,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "engine/learn/rng.h"
+#include "engine/util/rng.h"
 
 namespace squama {
 

@@ -7,7 +7,7 @@
 #include "engine/learn/adam.h"
 #include "engine/learn/ppo_config.h"
 #include "engine/learn/ppo_loss.h"
-#include "engine/rollout/rollout.h"
+#include "engine/learn/rollout.h"
 #include "engine/task/nav_summary.h"
 
 namespace squama {

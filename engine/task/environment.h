@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "engine/learn/rng.h"
+#include "engine/util/rng.h"
 
 namespace squama {
 

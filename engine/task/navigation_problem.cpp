@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "engine/deploy/bundle_manifest.h"
+#include "engine/task/observation_layout.h"
 #include "engine/io/design_file.h"
 #include "engine/io/project_reader.h"
 #include "engine/util/user_error.h"

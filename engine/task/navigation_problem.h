@@ -28,7 +28,7 @@ struct NavigationProblem {
   // An environment of the same robot with another design (radians per link).
   std::unique_ptr<Environment> make_env(const std::vector<double>& orientation) const;
   ActionScaling action_scaling() const;       // to the joint limits
-  nlohmann::json observation_layout() const;  // deploy/bundle_manifest.h
+  nlohmann::json observation_layout() const;  // task/observation_layout.h
 };
 
 // Reads the project (and the design file when non-empty). Throws UserError

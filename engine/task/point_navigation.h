@@ -3,7 +3,7 @@
 // uniformly random direction, and again from wherever the head is when it
 // arrives (within arrival_radius). The episode lasts episode_seconds.
 //
-// Observation (bundle_manifest.h observation_layout, run.py's order):
+// Observation (observation_layout.h, run.py's order):
 //   cos d_i, sin d_i (links) | q_j [rad] | qdot_j [rad/s] | target in the head frame [m] (2)
 // qdot is the finite difference over the last control period (0 after
 // reset), exactly as the deployment runner computes it from servo readings.

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "engine/design/design_search.h"
-#include "engine/learn/rng.h"
+#include "engine/util/rng.h"
 #include "engine/util/angles.h"
 #include "scale_library_fixture.h"
 #include "test_paths.h"

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "engine/deploy/bundle_manifest.h"
+#include "engine/task/observation_layout.h"
 #include "engine/io/data_dir.h"
 #include "engine/learn/ppo_update.h"
 #include "engine/task/navigation_problem.h"

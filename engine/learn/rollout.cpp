@@ -1,4 +1,4 @@
-#include "engine/rollout/rollout.h"
+#include "engine/learn/rollout.h"
 
 #include <cmath>
 #include <exception>

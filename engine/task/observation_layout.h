@@ -1,0 +1,17 @@
+// The policy's observation, block by block, as PointNavigation::observe
+// writes it and run.py rebuilds it from the bundle's manifest:
+//   cos d_i, sin d_i (links) | q_j [rad] | qdot_j [rad/s] | target in the head frame [m] (2)
+// The target block exists for point navigation only.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "engine/model/project.h"
+
+namespace squama {
+
+// [{"name", "size"}, ...] in observation order.
+nlohmann::json observation_layout(const Project& project);
+int observation_size(const Project& project);
+
+}  // namespace squama
