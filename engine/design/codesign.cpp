@@ -109,6 +109,12 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
       CodesignRecord c;
       c.round = r.at("round").get<int>();
       c.orientation = r.at("orientation_rad").get<std::vector<double>>();
+      if (c.orientation.size() != p.links.size())
+        throw UserError(fmt::format("{}: records[{}].orientation_rad: expected {} numbers (one per link), found {}",
+                                    file, cached.size(), p.links.size(), c.orientation.size()));
+      for (double v : c.orientation)
+        if (!std::isfinite(v))
+          throw UserError(fmt::format("{}: records[{}].orientation_rad: expected finite numbers", file, cached.size()));
       c.score = r.at("score").get<double>();
       c.score_se = r.at("score_se").get<double>();
       for (const auto& f : r.at("refreshed")) {
@@ -127,6 +133,11 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
       c.eval.mean_return = e.at("mean_return").get<double>();
       c.control_steps = r.at("control_steps").get<long long>();
       c.wall_seconds = r.at("wall_seconds").get<double>();
+      if (c.round != static_cast<int>(cached.size()) || !std::isfinite(c.score) || c.control_steps < 0 ||
+          c.eval_control_steps < 0 || (!cached.empty() && c.control_steps < cached.back().control_steps))
+        throw UserError(fmt::format("{}: records[{}]: round, score or step counts are not what squama codesign writes "
+                                    "(round {}, score {}, control_steps {})",
+                                    file, cached.size(), c.round, c.score, c.control_steps));
       cached.push_back(c);
     }
     } catch (const nlohmann::json::exception& e) {
