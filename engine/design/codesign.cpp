@@ -309,7 +309,9 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
     // design, so the method compares the two by one controller; and again
     // for whichever design then has the best stale score, until the best
     // score is a current one (at most 3 re-scorings a round).
-    if (info.shared && !latest.empty()) {
+    // (BodyGen-MLP has no incumbent to re-score: its rows are checkpoints of
+    // one joint policy, which chooses the design itself.)
+    if (info.shared && !joint && !latest.empty()) {
       std::vector<double> trial = latest;
       std::vector<bool> now(latest.size(), false);
       const int before = incumbent();

@@ -118,7 +118,9 @@ TEST_CASE("codesign: every method spends the same training budget, and evaluatio
       CHECK(r.history[1].control_steps == 4 * 512);
       CHECK(r.history[2].control_steps == 5 * 512);
       for (const CodesignRecord& rec : r.history) CHECK(rec.refreshed.empty());
-    } else if (std::string(m) != "fixed_rl" && std::string(m) != "bodygen_mlp") {
+    } else if (std::string(m) == "bodygen_mlp") {
+      for (const CodesignRecord& rec : r.history) CHECK(rec.refreshed.empty());  // no incumbent to re-score
+    } else if (std::string(m) != "fixed_rl") {
       CHECK(r.history[0].control_steps == 3 * 512);  // the warm-up on the start design
       for (size_t i = 1; i < r.history.size(); ++i) CHECK(r.history[i].refreshed.size() >= 1);  // the incumbent re-scored
     }
