@@ -107,3 +107,20 @@ TEST_CASE("periodic gp: Thompson samples have the posterior mean and variance") 
     CHECK(v == Approx(var[j]).epsilon(0.1));
   }
 }
+
+TEST_CASE("periodic gp: Thompson samples are joint draws: nearby points move together") {
+  // A sampler that drew every point independently would have the right
+  // marginals (the test above) but var(f(a) - f(b)) = var(a) + var(b); a
+  // joint posterior sample keeps two points 1e-3 rad apart within a fraction of that.
+  Rng rng(12);
+  const Eigen::MatrixXd X = random_designs(6, 2, rng);
+  const PeriodicGp gp(X, f_of(X, slow_fast), GpHyper{0.0, {0.0, -0.5}, std::log(1e-3)});
+  Eigen::MatrixXd T(3, 2);
+  T << 2.0, 4.0, 2.001, 4.0, 2.0 + kPi, 4.0 + kPi;  // a near twin, and a point far away
+  const Eigen::MatrixXd S = gp.samples(T, 4000, rng);
+  auto var = [](const Eigen::VectorXd& v) { return (v.array() - v.mean()).square().mean(); };
+  const double spread = var(S.row(0).transpose());
+  REQUIRE(spread > 1e-4);  // the point is uncertain: the check below is not trivial
+  CHECK(var((S.row(0) - S.row(1)).transpose()) < 0.01 * spread);
+  CHECK(var((S.row(0) - S.row(2)).transpose()) > 0.2 * spread);  // far points are not one value
+}
