@@ -5,6 +5,7 @@
 #include "engine/bench/rollout_bench.h"
 #include "engine/bench/sim_bench.h"
 #include "engine/io/data_dir.h"
+#include "engine/model/enum_names.h"
 #include "engine/util/user_error.h"
 
 namespace squama::app {
@@ -22,7 +23,7 @@ void add_bench_command(CLI::App& app) {
   CLI::App* sim = bench->add_subcommand("sim", "Simulation speed of the benchmark chain robot");
   sim->add_option("--links", opt->links, "Link counts")->capture_default_str();
   sim->add_option("--mode", opt->mode, "planar or contact")
-      ->check(CLI::IsMember({"planar", "contact"}))->capture_default_str();
+      ->check(CLI::IsMember(names(sim_mode_names())))->capture_default_str();
   sim->add_option("--seconds", opt->seconds, "Simulated seconds per run")
       ->check(CLI::PositiveNumber)->capture_default_str();
   sim->add_option("--repeats", opt->repeats, "Runs per link count (median reported)")
@@ -32,7 +33,7 @@ void add_bench_command(CLI::App& app) {
     nlohmann::json results = nlohmann::json::array();
     for (int n : opt->links) {
       if (n < 1) throw UserError("--links: each link count must be >= 1");
-      SimMode mode = opt->mode == "planar" ? SimMode::planar : SimMode::contact;
+      SimMode mode = value_of(sim_mode_names(), opt->mode, SimMode::planar);
       results.push_back(bench_json(bench_sim(n, mode, opt->seconds, opt->repeats, scales)));
       std::fprintf(stderr, "bench sim: %d links done\n", n);
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "engine/model/chain_robot.h"
+#include "engine/model/enum_names.h"
 #include "engine/task/open_loop_run.h"
 
 namespace squama {
@@ -36,7 +37,7 @@ SimBenchResult bench_sim(int links, SimMode mode, double seconds, int repeats, c
 
 nlohmann::json bench_json(const SimBenchResult& r) {
   return {{"links", r.links},
-          {"mode", r.mode == SimMode::planar ? "planar" : "contact"},
+          {"mode", name_of(sim_mode_names(), r.mode)},
           {"us_per_step", r.us_per_step},
           {"us_per_sim_ms", r.us_per_sim_ms},
           {"time_step", r.time_step},

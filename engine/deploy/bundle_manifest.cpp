@@ -25,15 +25,6 @@ json servo_entry(const Joint& j, const lx16a::ServoCalibration& c) {
           {"limits_position", {c.min_position, c.max_position}}};
 }
 
-const char* task_name(TaskType t) {
-  switch (t) {
-    case TaskType::open_loop: return "open_loop";
-    case TaskType::point_navigation: return "point_navigation";
-    case TaskType::none: break;
-  }
-  return "none";
-}
-
 }  // namespace
 
 json bundle_manifest(const ManifestInputs& in) {
@@ -52,7 +43,7 @@ json bundle_manifest(const ManifestInputs& in) {
   json m = {{"format", "squama-deploy-1"},
             {"robot", p.name},
             {"project", p.source_file},
-            {"task", task_name(p.task.type)},
+            {"task", task_type_name(p.task.type)},
             {"mode", in.policy ? "closed_loop" : "open_loop"},
             {"links", links},
             {"design", {{"orientation_deg", orientation_deg}, {"source", in.design_source}}},

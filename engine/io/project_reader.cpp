@@ -10,6 +10,7 @@
 #include "engine/model/topology.h"
 #include "engine/friction/friction_polygon.h"
 #include "engine/model/codesign_method.h"
+#include "engine/model/enum_names.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
@@ -150,8 +151,7 @@ void read_simulation(TomlTable& root, Project& p, const ScaleLibrary& scales) {
   auto t = root.subtable("simulation");
   if (!t) return;
   SimulationSettings& s = p.sim;
-  s.mode = t->choice_or("mode", {"planar", "contact"}, "planar") == "planar" ? SimMode::planar
-                                                                            : SimMode::contact;
+  s.mode = value_of(sim_mode_names(), t->choice_or("mode", names(sim_mode_names()), "planar"), SimMode::planar);
   s.time_step = t->positive_or("time_step", s.time_step);
   if (s.time_step > 0.01 || s.time_step < 1e-5)
     t->fail("time_step", fmt::format("must be within 1e-5 .. 0.01 s (got {})", s.time_step));
@@ -245,17 +245,11 @@ void read_task(TomlTable& root, Project& p) {
   auto t = root.subtable("task");
   if (!t) return;
   Task& task = p.task;
-  std::string type = t->choice_or("type", {"none", "open_loop", "point_navigation"}, "none");
-  task.type = type == "none" ? TaskType::none
-              : type == "open_loop" ? TaskType::open_loop
-                                    : TaskType::point_navigation;
+  task.type = value_of(task_type_names(), t->choice_or("type", names(task_type_names()), "none"), TaskType::none);
   if (task.type == TaskType::open_loop) {
-    std::string obj =
-        t->choice_or("objective", {"forward_distance", "turning", "rotation", "displacement"}, "forward_distance");
-    task.objective = obj == "forward_distance" ? Objective::forward_distance
-                     : obj == "turning"        ? Objective::turning
-                     : obj == "rotation"       ? Objective::rotation
-                                               : Objective::displacement;
+    task.objective = value_of(objective_names(),
+                              t->choice_or("objective", names(objective_names()), "forward_distance"),
+                              Objective::forward_distance);
     task.direction = deg_to_rad(t->number_or("direction_deg", 0.0));
     std::set<int> joints_seen;
     std::vector<std::string> joint_names;
@@ -269,7 +263,7 @@ void read_task(TomlTable& root, Project& p) {
                                     did_you_mean(jn, joint_names), quoted_list(joint_names)));
       if (!joints_seen.insert(w.joint).second)
         g.fail("joint", fmt::format("joint '{}' already has a gait entry", jn));
-      w.wave = g.choice_or("wave", {"square", "sine"}, "square") == "square" ? Wave::square : Wave::sine;
+      w.wave = value_of(wave_names(), g.choice_or("wave", names(wave_names()), "square"), Wave::square);
       w.amplitude = deg_to_rad(g.non_negative_or("amplitude_deg", 0.0));
       w.frequency = g.positive_or("frequency", 2.0);
       w.phase = deg_to_rad(g.number_or("phase_deg", 0.0));

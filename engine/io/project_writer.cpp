@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "engine/io/toml_format.h"
+#include "engine/model/enum_names.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 
@@ -25,17 +26,8 @@ struct Out {
   void boolean(const std::string& key, bool v) { kv(key, v ? "true" : "false"); }
 };
 
-const char* wave_name(Wave w) { return w == Wave::square ? "square" : "sine"; }
-
-const char* objective_name(Objective o) {
-  switch (o) {
-    case Objective::forward_distance: return "forward_distance";
-    case Objective::turning: return "turning";
-    case Objective::rotation: return "rotation";
-    case Objective::displacement: return "displacement";
-  }
-  return "forward_distance";
-}
+const char* wave_name(Wave w) { return name_of(wave_names(), w); }
+const char* objective_name(Objective o) { return name_of(objective_names(), o); }
 
 void write_body_initial(Out& o, const BodyInitial& b) {
   o.kv("position", toml_vec2(b.position));
@@ -79,7 +71,7 @@ void write_robot(Out& o, const Project& p) {
 void write_settings(Out& o, const Project& p) {
   const SimulationSettings& s = p.sim;
   o.section("[simulation]");
-  o.str("mode", s.mode == SimMode::planar ? "planar" : "contact");
+  o.str("mode", name_of(sim_mode_names(), s.mode));
   o.num("time_step", s.time_step);
   o.num("control_rate", s.control_rate);
   o.num("duration", s.duration);

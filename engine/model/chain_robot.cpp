@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/model/enum_names.h"
 #include "engine/util/angles.h"
 
 namespace squama {
@@ -25,7 +26,7 @@ Project make_chain_robot(const ChainSpec& c) {
     p.joints.push_back(j);
     GaitWave w;
     w.joint = i;
-    w.wave = c.wave == "square" ? Wave::square : Wave::sine;
+    w.wave = value_of(wave_names(), c.wave, Wave::sine);
     w.amplitude = deg_to_rad(c.amplitude_deg);
     w.frequency = c.frequency;
     w.phase = -deg_to_rad(c.phase_lag_deg) * i;

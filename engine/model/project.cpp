@@ -1,19 +1,14 @@
 #include "engine/model/project.h"
 
+#include "engine/model/enum_names.h"
+
 #include <algorithm>
 #include <utility>
 #include <vector>
 
 namespace squama {
 
-const char* task_type_name(TaskType t) {
-  switch (t) {
-    case TaskType::none: return "none";
-    case TaskType::open_loop: return "open_loop";
-    case TaskType::point_navigation: return "point_navigation";
-  }
-  return "none";
-}
+const char* task_type_name(TaskType t) { return name_of(task_type_names(), t); }
 
 int Project::link_index(const std::string& n) const {
   for (size_t i = 0; i < links.size(); ++i)

@@ -1,5 +1,7 @@
 #include "engine/report/project_summary.h"
 
+#include "engine/model/enum_names.h"
+
 #include <fmt/format.h>
 
 #include "engine/model/topology.h"
@@ -24,7 +26,7 @@ std::string project_summary(const Project& p, const ScaleLibrary& scales) {
                      p.description.empty() ? "" : " - " + p.description);
   out += fmt::format("file     {}\n", p.source_file);
   out += fmt::format("mode     {}, time step {} s, control {} Hz ({} steps per action)\n",
-                     p.sim.mode == SimMode::planar ? "planar" : "contact", p.sim.time_step,
+                     name_of(sim_mode_names(), p.sim.mode), p.sim.time_step,
                      p.sim.control_rate,
                      static_cast<long>(std::lround(1.0 / (p.sim.control_rate * p.sim.time_step))));
   out += fmt::format("robot    {} links, {} joints, {} bodies, {} DOFs (planar), total length {:.3f} m, "

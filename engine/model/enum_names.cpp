@@ -1,0 +1,29 @@
+#include "engine/model/enum_names.h"
+
+namespace squama {
+
+const NameTable<TaskType>& task_type_names() {
+  static const NameTable<TaskType> t = {
+      {TaskType::none, "none"}, {TaskType::open_loop, "open_loop"}, {TaskType::point_navigation, "point_navigation"}};
+  return t;
+}
+
+const NameTable<Wave>& wave_names() {
+  static const NameTable<Wave> t = {{Wave::square, "square"}, {Wave::sine, "sine"}};
+  return t;
+}
+
+const NameTable<Objective>& objective_names() {
+  static const NameTable<Objective> t = {{Objective::forward_distance, "forward_distance"},
+                                         {Objective::turning, "turning"},
+                                         {Objective::rotation, "rotation"},
+                                         {Objective::displacement, "displacement"}};
+  return t;
+}
+
+const NameTable<SimMode>& sim_mode_names() {
+  static const NameTable<SimMode> t = {{SimMode::planar, "planar"}, {SimMode::contact, "contact"}};
+  return t;
+}
+
+}  // namespace squama
