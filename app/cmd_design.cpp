@@ -27,7 +27,8 @@ namespace squama::app {
 namespace {
 
 struct Options {
-  std::string project, design, out, scales_dir, method, compare;
+  std::string project, design, out, scales_dir, method;
+  std::vector<std::string> compare;
   int evaluations = 100, batch = 2, workers = 0, seeds = 3;
   std::optional<std::uint64_t> seed;
   bool resume = false;
@@ -89,21 +90,11 @@ DesignSearchResult search_into(const Setup& setup, const ScaleLibrary& scales, c
   return r;
 }
 
-std::vector<std::string> split_methods(const std::string& list) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= list.size()) {
-    const size_t end = std::min(list.find(',', start), list.size());
-    if (end > start) out.push_back(list.substr(start, end - start));
-    start = end + 1;
-  }
-  return out;
-}
-
 void compare(const Setup& setup, const ScaleLibrary& scales, const Options& o) {
   std::vector<ComparisonRun> runs;
   const std::uint64_t first = o.seed.value_or(setup.project.optimizer.seed);
-  const std::vector<std::string> methods = split_methods(o.compare);
+  std::vector<std::string> methods = o.compare;
+  std::erase(methods, std::string());  // "a,,b" and a trailing comma
   if (methods.empty()) throw UserError("--compare: give a comma-separated list of methods (e.g. trust_region,bo,random,nlopt)");
   for (const std::string& m : methods)
     for (int k = 0; k < o.seeds; ++k) {
@@ -133,7 +124,8 @@ void add_design_command(CLI::App& app) {
                   "(derivative-free, [optimizer] nlopt_algorithm); default: [optimizer] method");
   cmd->add_option("--compare", o->compare,
                   "Comma-separated methods to run on the same budget over --seeds seeds each: "
-                  "OUT/comparison.md, comparison.csv, best_so_far.csv, OUT/<method>/seed<k>/");
+                  "OUT/comparison.md, comparison.csv, best_so_far.csv, OUT/<method>/seed<k>/")
+      ->delimiter(',');
   cmd->add_option("--seeds", o->seeds, "With --compare: seeds per method (--seed, --seed + 1, ...)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
