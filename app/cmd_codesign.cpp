@@ -10,11 +10,10 @@
 #include "app/commands.h"
 #include "engine/design/codesign.h"
 #include "engine/design/codesign_problem.h"
-#include "engine/model/codesign_method.h"
 #include "engine/io/data_dir.h"
 #include "engine/io/project_writer.h"
-#include "engine/learn/evaluate.h"
 #include "engine/learn/rollout.h"
+#include "engine/model/codesign_method.h"
 #include "engine/task/navigation_problem.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
@@ -98,17 +97,11 @@ void add_codesign_command(CLI::App& app) {
                                {"workers", c.workers},
                                {"finished", r.finished}};
     if (r.finished) {
-      // The best design with the controller that gave it its latest score, on 16 fresh episodes.
-      const Policy policy = load_policy(o->out + "/policy.json");
-      std::unique_ptr<Environment> env = nav.make_env(best.orientation);
-      const Evaluation e = evaluate(*env, deterministic_policy(policy), 16, c.ppo.seed + 2'000'003);
-      nlohmann::json ej = nav_summary_json(e.summary);
-      ej["policy"] = "policy.json (deterministic)";
-      ej["orientation_deg"] = to_degrees(best.orientation);
-      write_file_atomic(o->out + "/eval.json", ej.dump(2) + "\n");
+      const NavSummary e =
+          codesign_final_eval([&nav](const std::vector<double>& d) { return nav.make_env(d); }, c, r);
       std::printf("best design (round %d): %s deg; 16-episode eval: success %.3f, speed %.4f m/s, net speed %.4f m/s\n",
-                  best.round, ej["orientation_deg"].dump().c_str(), e.summary.success_rate, e.summary.speed,
-                  e.summary.net_speed);
+                  best.round, nlohmann::json(to_degrees(best.orientation)).dump().c_str(), e.success_rate, e.speed,
+                  e.net_speed);
     }
     manifest["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_file_atomic(o->out + "/run.json", manifest.dump(2) + "\n");

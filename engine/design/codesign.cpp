@@ -361,6 +361,21 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
   return out;
 }
 
+NavSummary codesign_final_eval(const DesignEnvFactory& make_env, const CodesignOptions& o, const CodesignResult& r,
+                               int episodes) {
+  const fs::path dir(o.out_dir);
+  const CodesignRecord& best = r.history.at(static_cast<size_t>(r.best));
+  const Policy policy = load_policy((dir / "policy.json").string());
+  std::unique_ptr<Environment> env = make_env(best.orientation);
+  const Evaluation e = evaluate(*env, deterministic_policy(policy), episodes, o.ppo.seed + 2'000'003);
+  nlohmann::json j = nav_summary_json(e.summary);
+  j["policy"] = "policy.json (deterministic)";
+  j["orientation_deg"] = to_degrees(best.orientation);
+  j["control_steps"] = e.control_steps;
+  write_file_atomic(dir / "eval.json", j.dump(2) + "\n");
+  return e.summary;
+}
+
 std::string codesign_history_csv(const Project& p, const std::vector<CodesignRecord>& history) {
   std::string out = "iteration" + link_degree_header(p) +
                     ",score,score_se,centre,centre_score,best_score,tr_side_deg,success_rate,speed_m_s,targets_reached,"

@@ -86,6 +86,12 @@ using DesignEnvFactory = std::function<std::unique_ptr<Environment>(const std::v
 
 CodesignResult run_codesign(const Project& project, const DesignEnvFactory& make_env, const CodesignOptions& options);
 
+// The run's final evaluation, written to DIR/eval.json: policy.json (the
+// controller that gave the best design its score) on the best design, on
+// `episodes` fresh episodes (seed: the PPO seed + 2,000,003). For a finished run.
+NavSummary codesign_final_eval(const DesignEnvFactory& make_env, const CodesignOptions& options,
+                               const CodesignResult& result, int episodes = 16);
+
 // design_history.csv of a co-design run: iteration, <link>_deg..., score,
 // score_se, centre (the round re-scored), centre_score, best_score,
 // tr_side_deg, success_rate, speed_m_s, targets_reached, control_steps,
