@@ -12,6 +12,7 @@
 #include "engine/design/codesign_problem.h"
 #include "engine/io/data_dir.h"
 #include "engine/io/project_writer.h"
+#include "engine/io/run_manifest.h"
 #include "engine/learn/rollout.h"
 #include "engine/model/codesign_method.h"
 #include "engine/task/navigation_problem.h"
@@ -84,18 +85,11 @@ void add_codesign_command(CLI::App& app) {
     Project best_project = p;
     best_project.design.orientation = best.orientation;
     write_project(best_project, o->out + "/project.toml");
-    nlohmann::json manifest = {{"command", "codesign"},
-                               {"method", c.method},
-                               {"squama_version", SQUAMA_VERSION},
-                               {"project", o->project},
-                               {"seed", c.ppo.seed},
-                               {"designs", static_cast<int>(r.history.size())},
-                               {"ppo_iterations_per_design", c.ppo_iterations_per_design},
-                               {"warmup_iterations", c.warmup_iterations},
-                               {"control_steps", r.history.back().control_steps},
-                               {"eval_control_steps", r.history.back().eval_control_steps},
-                               {"workers", c.workers},
-                               {"finished", r.finished}};
+    RunManifest manifest{"codesign", c.method, o->project, c.ppo.seed, c.workers, r.history.back().control_steps,
+                         r.history.back().eval_control_steps, r.finished};
+    manifest.extra = {{"designs", static_cast<int>(r.history.size())},
+                      {"ppo_iterations_per_design", c.ppo_iterations_per_design},
+                      {"warmup_iterations", c.warmup_iterations}};
     if (r.finished) {
       const NavSummary e =
           codesign_final_eval([&nav](const std::vector<double>& d) { return nav.make_env(d); }, c, r);
@@ -103,8 +97,8 @@ void add_codesign_command(CLI::App& app) {
                   best.round, nlohmann::json(to_degrees(best.orientation)).dump().c_str(), e.success_rate, e.speed,
                   e.net_speed);
     }
-    manifest["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    write_file_atomic(o->out + "/run.json", manifest.dump(2) + "\n");
+    manifest.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_run_manifest(o->out, manifest);
     std::printf("start design: eval return %.3f, net speed %.4f m/s; best (round %d): return %.3f, net speed %.4f m/s\n",
                 start.score, start.eval.net_speed, best.round, r.history.back().best_score, best.eval.net_speed);
     std::printf("wrote %s/design_history.csv, best_design.json, policy.json (best design's), final_policy.json, project.toml, run.json%s\n",

@@ -15,6 +15,7 @@
 #include "engine/io/design_file.h"
 #include "engine/io/project_reader.h"
 #include "engine/io/project_writer.h"
+#include "engine/io/run_manifest.h"
 #include "engine/learn/rollout.h"
 #include "engine/sim/simulator.h"
 #include "engine/task/open_loop_run.h"
@@ -69,22 +70,15 @@ DesignSearchResult search_into(const Setup& setup, const ScaleLibrary& scales, c
   summary["project"] = o.project;
   write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
   write_project(best_project, dir + "/project.toml");
-  const nlohmann::json manifest = {
-      {"command", "design"},
-      {"method", method},
-      {"squama_version", SQUAMA_VERSION},
-      {"project", o.project},
-      {"objective", s.score_name},
-      {"seed", seed},
-      {"evaluations", static_cast<int>(r.history.size())},
-      {"batch", s.batch},
-      {"workers", setup.workers},
-      {"control_steps", r.history.back().control_steps},
-      {"finished", r.finished},
-      {"best_heading_change_deg", rad_to_deg(run.summary.heading_change)},
-      {"best_forward_distance_m", run.summary.forward_distance},
-      {"wall_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
-  write_file_atomic(dir + "/run.json", manifest.dump(2) + "\n");
+  RunManifest manifest{"design", method, o.project, seed, setup.workers, r.history.back().control_steps};
+  manifest.finished = r.finished;
+  manifest.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  manifest.extra = {{"objective", s.score_name},
+                    {"evaluations", static_cast<int>(r.history.size())},
+                    {"batch", s.batch},
+                    {"best_heading_change_deg", rad_to_deg(run.summary.heading_change)},
+                    {"best_forward_distance_m", run.summary.forward_distance}};
+  write_run_manifest(dir, manifest);
   std::fprintf(stderr, "%sbest design in %.0f s: forward %.3f m, heading change %.1f deg\n", prefix.c_str(),
                p.sim.duration, run.summary.forward_distance, rad_to_deg(run.summary.heading_change));
   return r;

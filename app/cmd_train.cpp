@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "engine/io/data_dir.h"
 #include "engine/io/project_writer.h"
+#include "engine/io/run_manifest.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "engine/learn/train_run.h"
@@ -65,22 +66,15 @@ void add_train_command(CLI::App& app) {
     // and the run manifest, completed when the run finishes.
     write_project(p.project, opt->out + "/project.toml");
     const auto t0 = std::chrono::steady_clock::now();
-    nlohmann::json manifest = {{"command", "train"},
-                               {"method", "ppo"},
-                               {"squama_version", SQUAMA_VERSION},
-                               {"project", opt->project},
-                               {"orientation_deg", to_degrees(p.project.design.orientation)},
-                               {"seed", opt->seed},
-                               {"control_steps", cfg.total_steps},
-                               {"workers", o.workers},
-                               {"resumed", opt->resume},
-                               {"finished", false}};
-    write_file_atomic(opt->out + "/run.json", manifest.dump(2) + "\n");
+    RunManifest manifest{"train", "ppo", opt->project, opt->seed, o.workers, cfg.total_steps};
+    manifest.extra = {{"orientation_deg", to_degrees(p.project.design.orientation)}, {"resumed", opt->resume}};
+    write_run_manifest(opt->out, manifest);
     TrainRunResult r = train_run(
         cfg, [&p] { return p.make_env(); }, o);
-    manifest["finished"] = r.finished;
-    manifest["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    write_file_atomic(opt->out + "/run.json", manifest.dump(2) + "\n");
+    manifest.finished = r.finished;
+    manifest.eval_control_steps = r.eval.control_steps;
+    manifest.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_run_manifest(opt->out, manifest);
     const NavSummary& s = r.eval.summary;
     std::printf(
         "eval: success rate %.3f, %d targets in %d episodes, speed %.4f m/s (%.4f body lengths/s), "
