@@ -1,4 +1,6 @@
 // `squama bench sim|rollout ...`: benchmarks that print JSON.
+#include <fmt/format.h>
+
 #include <cstdio>
 
 #include "app/commands.h"
@@ -35,9 +37,9 @@ void add_bench_command(CLI::App& app) {
       if (n < 1) throw UserError("--links: each link count must be >= 1");
       SimMode mode = value_of(sim_mode_names(), opt->mode, SimMode::planar);
       results.push_back(bench_json(bench_sim(n, mode, opt->seconds, opt->repeats, scales)));
-      std::fprintf(stderr, "bench sim: %d links done\n", n);
+      fmt::print(stderr, "bench sim: {} links done\n", n);
     }
-    std::printf("%s\n", nlohmann::json{{"results", results}}.dump(2).c_str());
+    fmt::print("{}\n", nlohmann::json{{"results", results}}.dump(2));
   });
   struct RolloutOptions {
     std::vector<int> workers{1, 2};
@@ -61,7 +63,7 @@ void add_bench_command(CLI::App& app) {
     std::string project =
         ro->project.empty() ? (data_dir() / "projects/three_link_nav.toml").string() : ro->project;
     auto results = bench_rollout(project, ro->workers, ro->steps, ro->repeats, scales);
-    std::printf("%s\n", rollout_bench_json(results).dump(2).c_str());
+    fmt::print("{}\n", rollout_bench_json(results).dump(2));
   });
 }
 

@@ -1,4 +1,6 @@
 // `squama check PROJECT...`: validate project files and print a summary.
+#include <fmt/format.h>
+
 #include <cstdio>
 
 #include "app/commands.h"
@@ -23,8 +25,8 @@ void add_check_command(CLI::App& app) {
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
     for (const auto& file : opt->projects) {
       Project p = read_project(file, scales);
-      if (!opt->quiet) std::printf("%s\n", project_summary(p, scales).c_str());
-      std::printf("ok: %s\n", file.c_str());
+      if (!opt->quiet) fmt::print("{}\n", project_summary(p, scales));
+      fmt::print("ok: {}\n", file);
     }
   });
 }

@@ -72,9 +72,9 @@ void add_codesign_command(CLI::App& app) {
     c.proposer.timeout_s = p.optimizer.external_timeout;
     c.proposer.problem = codesign_problem_json(p, scales);
     c.observation_layout = nav.observation_layout();
-    c.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-    std::fprintf(stderr, "codesign %s: %s, %d designs x %d PPO iterations + %d warm-up (%lld control steps) on %d workers\n",
-                 o->project.c_str(), c.method.c_str(), c.designs, c.ppo_iterations_per_design, c.warmup_iterations,
+    c.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+    fmt::print(stderr, "codesign {}: {}, {} designs x {} PPO iterations + {} warm-up ({} control steps) on {} workers\n",
+                 o->project, c.method, c.designs, c.ppo_iterations_per_design, c.warmup_iterations,
                  (static_cast<long long>(c.designs) * c.ppo_iterations_per_design + c.warmup_iterations) * c.ppo.batch(),
                  c.workers);
     const CodesignResult r =
@@ -93,16 +93,16 @@ void add_codesign_command(CLI::App& app) {
     if (r.finished) {
       const NavSummary e =
           codesign_final_eval([&nav](const std::vector<double>& d) { return nav.make_env(d); }, c, r);
-      std::printf("best design (round %d): %s deg; 16-episode eval: success %.3f, speed %.4f m/s, net speed %.4f m/s\n",
-                  best.round, nlohmann::json(to_degrees(best.orientation)).dump().c_str(), e.success_rate, e.speed,
+      fmt::print("best design (round {}): {} deg; 16-episode eval: success {:.3f}, speed {:.4f} m/s, net speed {:.4f} m/s\n",
+                  best.round, nlohmann::json(to_degrees(best.orientation)).dump(), e.success_rate, e.speed,
                   e.net_speed);
     }
     manifest.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_run_manifest(o->out, manifest);
-    std::printf("start design: eval return %.3f, net speed %.4f m/s; best (round %d): return %.3f, net speed %.4f m/s\n",
+    fmt::print("start design: eval return {:.3f}, net speed {:.4f} m/s; best (round {}): return {:.3f}, net speed {:.4f} m/s\n",
                 start.score, start.eval.net_speed, best.round, r.history.back().best_score, best.eval.net_speed);
-    std::printf("wrote %s/design_history.csv, best_design.json, policy.json (best design's), final_policy.json, project.toml, run.json%s\n",
-                o->out.c_str(), r.finished ? ", eval.json" : " (stopped early: --resume continues)");
+    fmt::print("wrote {}/design_history.csv, best_design.json, policy.json (best design's), final_policy.json, project.toml, run.json{}\n",
+                o->out, r.finished ? ", eval.json" : " (stopped early: --resume continues)");
   });
 }
 

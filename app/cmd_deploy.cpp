@@ -1,5 +1,7 @@
 // `squama deploy PROJECT [--design FILE] [--policy FILE] --out DIR`: write a
 // servo deployment bundle (manifest.json, schedule.csv or policy.json, run.py).
+#include <fmt/format.h>
+
 #include <cstdio>
 
 #include "app/commands.h"
@@ -33,11 +35,11 @@ void add_deploy_command(CLI::App& app) {
     Project p = read_project(opt->project, scales);
     DeployBundle bundle = make_deploy_bundle(p, opt->deploy);
     write_deploy_bundle(opt->out, bundle);
-    std::printf("wrote %s/ (%s, %zu servos): ", opt->out.c_str(),
+    fmt::print("wrote {}/ ({}, {} servos): ", opt->out,
                 opt->deploy.policy_file.empty() ? "open loop" : "closed loop", p.joints.size());
-    for (const auto& [name, content] : bundle.files) std::printf("%s ", name.c_str());
-    std::printf("\nrun: python3 %s/run.py --port /dev/ttyUSB0   (--dry-run OUT.bin to test)\n",
-                opt->out.c_str());
+    for (const auto& [name, content] : bundle.files) fmt::print("{} ", name);
+    fmt::print("\nrun: python3 {}/run.py --port /dev/ttyUSB0   (--dry-run OUT.bin to test)\n",
+                opt->out);
   });
 }
 

@@ -53,10 +53,10 @@ DesignSearchResult search_into(const Setup& setup, const ScaleLibrary& scales, c
   s.seed = seed;
   s.batch = method == "nlopt" ? 1 : o.batch;
   s.out_dir = dir;
-  s.progress = [prefix](const std::string& line) { std::fprintf(stderr, "%s%s\n", prefix.c_str(), line.c_str()); };
-  std::fprintf(stderr, "%sdesign %s: %s, seed %llu, %d evaluations (%s, %.0f s of gait each) in rounds of %d on %d workers\n",
-               prefix.c_str(), o.project.c_str(), method.c_str(), static_cast<unsigned long long>(seed), s.evaluations,
-               s.score_name.c_str(), p.sim.duration, s.batch, setup.workers);
+  s.progress = [prefix](const std::string& line) { fmt::print(stderr, "{}{}\n", prefix, line); };
+  fmt::print(stderr, "{}design {}: {}, seed {}, {} evaluations ({}, {:.0f} s of gait each) in rounds of {} on {} workers\n",
+               prefix, o.project, method, static_cast<unsigned long long>(seed), s.evaluations,
+               s.score_name, p.sim.duration, s.batch, setup.workers);
   const DesignSearchResult r = run_design_search(p, setup.objective, s);
 
   const DesignRecord& best = r.history[static_cast<size_t>(r.best)];
@@ -79,7 +79,7 @@ DesignSearchResult search_into(const Setup& setup, const ScaleLibrary& scales, c
                     {"best_heading_change_deg", rad_to_deg(run.summary.heading_change)},
                     {"best_forward_distance_m", run.summary.forward_distance}};
   write_run_manifest(dir, manifest);
-  std::fprintf(stderr, "%sbest design in %.0f s: forward %.3f m, heading change %.1f deg\n", prefix.c_str(),
+  fmt::print(stderr, "{}best design in {:.0f} s: forward {:.3f} m, heading change {:.1f} deg\n", prefix,
                p.sim.duration, run.summary.forward_distance, rad_to_deg(run.summary.heading_change));
   return r;
 }
@@ -100,9 +100,9 @@ void compare(const Setup& setup, const ScaleLibrary& scales, const Options& o) {
   const std::string table = comparison_markdown(runs, setup.search.score_name);
   write_file_atomic(o.out + "/comparison.md", table);
   write_file_atomic(o.out + "/best_so_far.csv", best_so_far_csv(runs));
-  std::printf("%s", table.c_str());
-  std::printf("wrote %s/comparison.md, comparison.csv, best_so_far.csv and one run folder per method and seed\n",
-              o.out.c_str());
+  fmt::print("{}", table);
+  fmt::print("wrote {}/comparison.md, comparison.csv, best_so_far.csv and one run folder per method and seed\n",
+              o.out);
 }
 
 }  // namespace
@@ -159,12 +159,12 @@ void add_design_command(CLI::App& app) {
     const DesignSearchResult r = search_into(setup, scales, method, o->seed.value_or(p.optimizer.seed), o->out, *o, "");
     const DesignRecord& start = r.history.front();
     const DesignRecord& best = r.history[static_cast<size_t>(r.best)];
-    std::printf("%-22s %-34s %s\n", "", "orientation (deg)", s.score_name.c_str());
-    std::printf("%-22s %-34s %.6g\n", "project's design", degrees_text(start.orientation, 1).c_str(), start.score);
-    std::printf("%-22s %-34s %.6g\n", fmt::format("best (evaluation {})", best.evaluation).c_str(),
-                degrees_text(best.orientation, 1).c_str(), best.score);
-    std::printf("wrote %s/design_history.csv, best_design.json, project.toml, trajectory.csv, summary.json, run.json%s\n",
-                o->out.c_str(), r.finished ? "" : " (stopped early: --resume continues)");
+    fmt::print("{:<22} {:<34} {}\n", "", "orientation (deg)", s.score_name);
+    fmt::print("{:<22} {:<34} {:.6g}\n", "project's design", degrees_text(start.orientation, 1), start.score);
+    fmt::print("{:<22} {:<34} {:.6g}\n", fmt::format("best (evaluation {})", best.evaluation),
+                degrees_text(best.orientation, 1), best.score);
+    fmt::print("wrote {}/design_history.csv, best_design.json, project.toml, trajectory.csv, summary.json, run.json{}\n",
+                o->out, r.finished ? "" : " (stopped early: --resume continues)");
   });
 }
 

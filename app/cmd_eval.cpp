@@ -1,5 +1,7 @@
 // `squama eval PROJECT (--policy FILE | --baseline zero|random) [--design FILE] --episodes K --seed
 // S --out DIR`
+#include <fmt/format.h>
+
 #include <cstdio>
 
 #include "app/commands.h"
@@ -58,9 +60,9 @@ void add_eval_command(CLI::App& app) {
     write_file_atomic(opt->out + "/eval.json", j.dump(2) + "\n");
     write_file_atomic(opt->out + "/trajectory.csv", traj.csv);
     const NavSummary& s = e.summary;
-    std::printf(
-        "success rate %.3f, %d targets in %d episodes, speed %.4f m/s (%.4f body lengths/s), "
-        "net speed %.4f m/s\n",
+    fmt::print(stdout,
+        "success rate {:.3f}, {} targets in {} episodes, speed {:.4f} m/s ({:.4f} body lengths/s), "
+        "net speed {:.4f} m/s\n",
         s.success_rate, s.targets_reached, s.episodes, s.speed, s.speed_body_lengths, s.net_speed);
   });
 }

@@ -1,6 +1,8 @@
 // `squama fabricate PROJECT [--design FILE] --out DIR`: printable chassis and
 // scale parts (STL, mm), the assembly (3MF) and a bill of materials.
 // `squama fabricate --write-source-meshes DIR` regenerates meshes/*.stl.
+#include <fmt/format.h>
+
 #include <cstdio>
 
 #include "app/commands.h"
@@ -28,7 +30,7 @@ void add_fabricate_command(CLI::App& app) {
   cmd->callback([opt] {
     if (!opt->source_meshes.empty()) {
       for (const auto& f : fab::write_source_meshes(opt->source_meshes))
-        std::printf("wrote %s/%s\n", opt->source_meshes.c_str(), f.c_str());
+        fmt::print("wrote {}/{}\n", opt->source_meshes, f);
       if (opt->project.empty()) return;
     }
     if (opt->project.empty() || opt->out.empty())
@@ -41,11 +43,11 @@ void add_fabricate_command(CLI::App& app) {
     fab::write_fabrication(r, opt->out);
     for (size_t i = 0; i < r.bom.links.size(); ++i) {
       const auto& l = r.bom.links[i];
-      std::printf("link %-12s %6.1f deg  %2d slots (%d at edge, %d at mounts dropped)  %.3f s\n",
-                  l.name.c_str(), l.orientation_deg, l.slots, l.dropped_edge, l.dropped_mount,
+      fmt::print("link {:<12} {:6.1f} deg  {:2} slots ({} at edge, {} at mounts dropped)  {:.3f} s\n",
+                  l.name, l.orientation_deg, l.slots, l.dropped_edge, l.dropped_mount,
                   r.timing[i].seconds);
     }
-    std::printf("wrote %zu files to %s in %.3f s\n", r.files.size(), opt->out.c_str(), r.total_seconds);
+    fmt::print("wrote {} files to {} in {:.3f} s\n", r.files.size(), opt->out, r.total_seconds);
   });
 }
 

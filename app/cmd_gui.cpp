@@ -1,5 +1,7 @@
 // `squama gui [PROJECT]`: the workbench window (project editor with live
 // validation, friction, topology and rest-pose views).
+#include <fmt/format.h>
+
 #include <cstdio>
 
 #include "app/commands.h"
@@ -28,7 +30,7 @@ void add_gui_command(CLI::App& app) {
   cmd->callback([o] {
     gui::Workbench wb = gui::open_workbench(o->project, o->scales_dir, o->policy);
     gui::run_gui_window(wb, o->window);
-    if (!o->window.screenshot.empty()) std::printf("wrote %s\n", o->window.screenshot.c_str());
+    if (!o->window.screenshot.empty()) fmt::print("wrote {}\n", o->window.screenshot);
   });
 }
 

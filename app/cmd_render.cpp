@@ -43,11 +43,11 @@ void render_sequence(const Options& o, const gui::ViewInputs& in, gui::Offscreen
   }
   if (ends_with(o.out, ".gif")) {
     gui::write_gif(images, std::max(1, static_cast<int>(std::lround(100.0 / o.fps))), o.out);
-    std::printf("wrote %s (%d frames)\n", o.out.c_str(), n);
+    fmt::print("wrote {} ({} frames)\n", o.out, n);
     return;
   }
   for (int i = 0; i < n; ++i) gui::write_png(images[i], fs::path(o.out) / fmt::format("frame_{:04d}.png", i));
-  std::printf("wrote %d frames to %s/\n", n, o.out.c_str());
+  fmt::print("wrote {} frames to {}/\n", n, o.out);
 }
 
 }  // namespace
@@ -92,7 +92,7 @@ void add_render_command(CLI::App& app) {
       return;
     }
     gui::write_png(renderer.render(gui::view_scene(in)), o->out);
-    std::printf("wrote %s\n", o->out.c_str());
+    fmt::print("wrote {}\n", o->out);
   });
 }
 

@@ -1,5 +1,7 @@
 // `squama scales`: list the scale library with raw and effective profiles;
 // `squama scales import` is in cmd_scales_import.cpp.
+#include <fmt/format.h>
+
 #include <cstdio>
 
 #include "app/commands.h"
@@ -24,9 +26,9 @@ void add_scales_command(CLI::App& app) {
     if (cmd->got_subcommand("import")) return;
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
     if (opt->json)
-      std::printf("%s\n", scale_library_json(scales).dump(2).c_str());
+      fmt::print("{}\n", scale_library_json(scales).dump(2));
     else
-      std::printf("%s", scale_table(scales).c_str());
+      fmt::print("{}", scale_table(scales));
   });
 }
 

@@ -1,5 +1,7 @@
 // `squama scales import MEASUREMENTS.csv --id NAME [--out-dir DIR]`: turn pull-test
 // measurements into a measured scale file DIR/NAME.toml (format: engine/scale/scale_import.h).
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <filesystem>
 
@@ -78,11 +80,11 @@ void add_scales_import_command(CLI::App& scales) {
     const std::string text = measured_scale_toml(opt->import, d);
     ScaleType s = read_scale_text(text, target);  // validated before anything is written
     write_file_atomic(target, text);
-    std::printf("wrote %s: %zu directions\n  mu     ", target.string().c_str(), d.size());
-    for (double v : s.mu) std::printf(" %.3f", v);
-    std::printf("\n  mu_std ");
-    for (double v : *s.mu_std) std::printf(" %.3f", v);
-    std::printf("\n");
+    fmt::print("wrote {}: {} directions\n  mu     ", target.string(), d.size());
+    for (double v : s.mu) fmt::print(" {:.3f}", v);
+    fmt::print("\n  mu_std ");
+    for (double v : *s.mu_std) fmt::print(" {:.3f}", v);
+    fmt::print("\n");
   });
 }
 

@@ -39,7 +39,7 @@ void add_simulate_command(CLI::App& app) {
     double seconds = opt->seconds > 0 ? opt->seconds : p.sim.duration;
     SimModel model(p, scales);
     Simulator sim(model);
-    std::fprintf(stderr, "simulating %s: %.2f s at %.3g s steps...\n", opt->project.c_str(), seconds,
+    fmt::print(stderr, "simulating {}: {:.2f} s at {:.3g} s steps...\n", opt->project, seconds,
                  p.sim.time_step);
     OpenLoopRun run = run_open_loop(sim, seconds, 1.0 / opt->sample_rate);
     std::string dir = opt->out;
@@ -53,11 +53,11 @@ void add_simulate_command(CLI::App& app) {
     write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
     write_project(p, dir + "/project.toml");  // the project as run (design applied): `squama render DIR`
     const RunSummary& r = run.summary;
-    std::printf("com displacement %.4f m, forward %.4f m, path %.4f m, heading change %.1f deg, "
-                "%ld steps in %.2f s wall (%.1f us/step)\n",
+    fmt::print("com displacement {:.4f} m, forward {:.4f} m, path {:.4f} m, heading change {:.1f} deg, "
+                "{} steps in {:.2f} s wall ({:.1f} us/step)\n",
                 r.com_displacement, r.forward_distance, r.com_path_length, r.heading_change * 57.29577951308232,
                 r.sim_steps, r.wall_seconds, 1e6 * r.wall_seconds / std::max(1L, r.sim_steps));
-    std::printf("wrote %s/trajectory.csv, summary.json and project.toml\n", dir.c_str());
+    fmt::print("wrote {}/trajectory.csv, summary.json and project.toml\n", dir);
   });
 }
 

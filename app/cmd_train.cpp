@@ -1,5 +1,7 @@
 // `squama train PROJECT [--design FILE] --steps N --seed S --out DIR [--resume] [--workers N]`
 #include <chrono>
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -59,9 +61,9 @@ void add_train_command(CLI::App& app) {
     o.action = p.action_scaling();
     o.observation_layout = p.observation_layout();
     o.eval_extra = {{"project", opt->project}, {"train_seed", opt->seed}};
-    o.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-    std::fprintf(stderr, "training %s: %d iterations of %d control steps on %d workers\n",
-                 opt->project.c_str(), cfg.iterations(), cfg.batch(), o.workers);
+    o.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+    fmt::print(stderr, "training {}: {} iterations of {} control steps on {} workers\n",
+                 opt->project, cfg.iterations(), cfg.batch(), o.workers);
     // The project as trained (design applied): `squama render DIR`, `squama gui DIR`;
     // and the run manifest, completed when the run finishes.
     write_project(p.project, opt->out + "/project.toml");
@@ -76,11 +78,11 @@ void add_train_command(CLI::App& app) {
     manifest.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_run_manifest(opt->out, manifest);
     const NavSummary& s = r.eval.summary;
-    std::printf(
-        "eval: success rate %.3f, %d targets in %d episodes, speed %.4f m/s (%.4f body lengths/s), "
-        "net speed %.4f m/s\n",
+    fmt::print(stdout,
+        "eval: success rate {:.3f}, {} targets in {} episodes, speed {:.4f} m/s ({:.4f} body lengths/s), "
+        "net speed {:.4f} m/s\n",
         s.success_rate, s.targets_reached, s.episodes, s.speed, s.speed_body_lengths, s.net_speed);
-    std::printf("wrote %s/policy.json, curves.csv, eval.json, checkpoint.json, project.toml, run.json\n", opt->out.c_str());
+    fmt::print("wrote {}/policy.json, curves.csv, eval.json, checkpoint.json, project.toml, run.json\n", opt->out);
   });
 }
 

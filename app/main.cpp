@@ -1,4 +1,6 @@
 // squama: computational design of terrestrial robots with anisotropic friction.
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <exception>
 
@@ -37,10 +39,10 @@ int main(int argc, char** argv) {
     app.exit(e);
     return 2;
   } catch (const squama::UserError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    fmt::print(stderr, "error: {}\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "internal error: %s\n", e.what());
+    fmt::print(stderr, "internal error: {}\n", e.what());
     return 1;
   }
   return 0;
