@@ -31,6 +31,17 @@ target_link_libraries(squama_sim
 # GCC 12 flags Simbody's inline small-vector code (-Warray-bounds false positive).
 target_compile_options(squama_sim PRIVATE -Wno-array-bounds)
 
+# run.py is a real Python file (engine/deploy/run.py); its text is embedded
+# into the engine at build time (a change to it re-runs this step).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/deploy/run.py SQUAMA_RUN_PY)
+string(FIND "${SQUAMA_RUN_PY}" ")squama_run_py" SQUAMA_RUN_PY_CLASH)
+if(NOT SQUAMA_RUN_PY_CLASH EQUAL -1)
+  message(FATAL_ERROR "engine/deploy/run.py contains the raw-string delimiter )squama_run_py")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/deploy/run.py)
+configure_file(deploy/run_py_source.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/run_py_source.cpp @ONLY)
+list(APPEND SQUAMA_ENGINE_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/run_py_source.cpp)
+
 add_library(squama_engine STATIC ${SQUAMA_ENGINE_SOURCES})
 target_link_libraries(squama_engine
   PUBLIC squama_sim squama_core

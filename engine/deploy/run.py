@@ -1,12 +1,3 @@
-// run.py of a deployment bundle, verbatim (see run_py.h). The Python is
-// checked by tests/engine/deploy/run_py_test.cpp (dry runs against the C++
-// encoder) and tests/app/deploy_cli_test.cpp.
-#include "engine/deploy/run_py.h"
-
-namespace squama {
-
-namespace {
-const char* const kRunPy = R"squama_run_py(
 #!/usr/bin/env python3
 """Runner of a squama deployment bundle on Hiwonder LX-16A bus servos.
 
@@ -368,12 +359,3 @@ def main():
 
 if __name__ == "__main__":
     main()
-)squama_run_py";
-}  // namespace
-
-const std::string& run_py_source() {
-  static const std::string source(kRunPy + 1);  // skip the newline after R"(
-  return source;
-}
-
-}  // namespace squama
