@@ -91,16 +91,16 @@ void add_codesign_command(CLI::App& app) {
                       {"ppo_iterations_per_design", c.ppo_iterations_per_design},
                       {"warmup_iterations", c.warmup_iterations}};
     if (r.finished) {
-      const NavSummary e =
+      const TaskSummary e =
           codesign_final_eval([&nav](const std::vector<double>& d) { return nav.make_env(d); }, c, r);
-      fmt::print("best design (round {}): {} deg; 16-episode eval: success {:.3f}, speed {:.4f} m/s, net speed {:.4f} m/s\n",
-                  best.round, nlohmann::json(to_degrees(best.orientation)).dump(), e.success_rate, e.speed,
-                  e.net_speed);
+      fmt::print("best design (round {}): {} deg; 16-episode eval: {}\n", best.round,
+                 nlohmann::json(to_degrees(best.orientation)).dump(), nav_summary_line(e));
     }
     manifest.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_run_manifest(o->out, manifest);
     fmt::print("start design: eval return {:.3f}, net speed {:.4f} m/s; best (round {}): return {:.3f}, net speed {:.4f} m/s\n",
-                start.score, start.eval.net_speed, best.round, r.history.back().best_score, best.eval.net_speed);
+                start.score, start.eval["net_speed_m_s"], best.round, r.history.back().best_score,
+                best.eval["net_speed_m_s"]);
     fmt::print("wrote {}/design_history.csv, best_design.json, policy.json (best design's), final_policy.json, project.toml, run.json{}\n",
                 o->out, r.finished ? ", eval.json" : " (stopped early: --resume continues)");
   });

@@ -53,17 +53,13 @@ void add_eval_command(CLI::App& app) {
         evaluate(*env, rule, opt->episodes, opt->seed, [&](int k, int t, const Environment& en) {
           traj.record(k, t, static_cast<const PointNavigation&>(en));
         });
-    nlohmann::json j = nav_summary_json(e.summary);
+    nlohmann::json j = task_summary_json(e.summary);
     j["policy"] = opt->policy.empty() ? opt->baseline : opt->policy;
     j["project"] = opt->project;
     j["seed"] = opt->seed;
     write_file_atomic(opt->out + "/eval.json", j.dump(2) + "\n");
     write_file_atomic(opt->out + "/trajectory.csv", traj.csv);
-    const NavSummary& s = e.summary;
-    fmt::print(stdout,
-        "success rate {:.3f}, {} targets in {} episodes, speed {:.4f} m/s ({:.4f} body lengths/s), "
-        "net speed {:.4f} m/s\n",
-        s.success_rate, s.targets_reached, s.episodes, s.speed, s.speed_body_lengths, s.net_speed);
+    fmt::print("{}\n", nav_summary_line(e.summary));
   });
 }
 

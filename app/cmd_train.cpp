@@ -77,11 +77,7 @@ void add_train_command(CLI::App& app) {
     manifest.eval_control_steps = r.eval.control_steps;
     manifest.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_run_manifest(opt->out, manifest);
-    const NavSummary& s = r.eval.summary;
-    fmt::print(stdout,
-        "eval: success rate {:.3f}, {} targets in {} episodes, speed {:.4f} m/s ({:.4f} body lengths/s), "
-        "net speed {:.4f} m/s\n",
-        s.success_rate, s.targets_reached, s.episodes, s.speed, s.speed_body_lengths, s.net_speed);
+    fmt::print("eval: {}\n", nav_summary_line(r.eval.summary));
     fmt::print("wrote {}/policy.json, curves.csv, eval.json, checkpoint.json, project.toml, run.json\n", opt->out);
   });
 }

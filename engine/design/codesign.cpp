@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kFormat = "squama-codesign-checkpoint-2";
+constexpr const char* kFormat = "squama-codesign-checkpoint-3";
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
@@ -124,13 +124,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
         c.refreshed.emplace_back(at, f.at(1).get<double>());
       }
       c.eval_control_steps = r.at("eval_control_steps").get<long long>();
-      const auto& e = r.at("eval");
-      c.eval.episodes = e.at("episodes").get<int>();
-      c.eval.targets_reached = e.at("targets_reached").get<int>();
-      c.eval.success_rate = e.at("success_rate").get<double>();
-      c.eval.speed = e.at("speed_m_s").get<double>();
-      c.eval.net_speed = e.at("net_speed_m_s").get<double>();
-      c.eval.mean_return = e.at("mean_return").get<double>();
+      c.eval = task_summary_from_record(r.at("eval"), fmt::format("{}: records[{}].eval", file, cached.size()));
       c.control_steps = r.at("control_steps").get<long long>();
       c.wall_seconds = r.at("wall_seconds").get<double>();
       if (c.round != static_cast<int>(cached.size()) || !std::isfinite(c.score) || c.control_steps < 0 ||
@@ -209,7 +203,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
                          {"score", latest[static_cast<size_t>(out.best)]},
                          {"objective", "mean_eval_return"},          {"round", b.round},
                          {"method", method_name},                 {"seed", o.ppo.seed},
-                         {"eval", nav_summary_json(b.eval)}};
+                         {"eval", task_summary_json(b.eval)}};
     write_file_atomic(dir / "best_design.json", bj.dump(2) + "\n");
     write_policy(dir / "final_policy.json");
     nlohmann::json ck = {{"format", kFormat},
@@ -228,7 +222,7 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
                                {"score", r.score},
                                {"score_se", r.score_se},
                                {"refreshed", refreshed},
-                               {"eval", nav_summary_json(r.eval)},
+                               {"eval", task_summary_record(r.eval)},
                                {"control_steps", r.control_steps},
                                {"eval_control_steps", r.eval_control_steps},
                                {"wall_seconds", r.wall_seconds}});
@@ -342,8 +336,8 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
       const CodesignRecord& b = out.history[static_cast<size_t>(out.best)];
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
       std::string line = fmt::format(
-          "design {}/{}  steps {}+{}  return {:.3f} ± {:.3f} (success {:.2f}, speed {:.4f} m/s)", round + 1,
-          o.designs, train_steps, eval_steps, rec.score, rec.score_se, rec.eval.success_rate, rec.eval.speed);
+          "design {}/{}  steps {}+{}  return {:.3f} ± {:.3f} ({})", round + 1, o.designs, train_steps, eval_steps,
+          rec.score, rec.score_se, metrics_text(rec.eval));
       for (const auto& [r, score] : rec.refreshed) line += fmt::format("  centre r{} now {:.3f}", r, score);
       line += fmt::format("  best {:.3f} at ({}) deg", latest[static_cast<size_t>(out.best)],
                           degrees_text(b.orientation));
@@ -361,14 +355,14 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
   return out;
 }
 
-NavSummary codesign_final_eval(const DesignEnvFactory& make_env, const CodesignOptions& o, const CodesignResult& r,
+TaskSummary codesign_final_eval(const DesignEnvFactory& make_env, const CodesignOptions& o, const CodesignResult& r,
                                int episodes) {
   const fs::path dir(o.out_dir);
   const CodesignRecord& best = r.history.at(static_cast<size_t>(r.best));
   const Policy policy = load_policy((dir / "policy.json").string());
   std::unique_ptr<Environment> env = make_env(best.orientation);
   const Evaluation e = evaluate(*env, deterministic_policy(policy), episodes, o.ppo.seed + 2'000'003);
-  nlohmann::json j = nav_summary_json(e.summary);
+  nlohmann::json j = task_summary_json(e.summary);
   j["policy"] = "policy.json (deterministic)";
   j["orientation_deg"] = to_degrees(best.orientation);
   j["control_steps"] = e.control_steps;
@@ -377,17 +371,18 @@ NavSummary codesign_final_eval(const DesignEnvFactory& make_env, const CodesignO
 }
 
 std::string codesign_history_csv(const Project& p, const std::vector<CodesignRecord>& history) {
-  std::string out = "iteration" + link_degree_header(p) +
-                    ",score,score_se,centre,centre_score,best_score,tr_side_deg,success_rate,speed_m_s,targets_reached,"
-                    "control_steps,eval_control_steps,wall_seconds\n";
+  std::string out = "iteration" + link_degree_header(p) + ",score,score_se,centre,centre_score,best_score,tr_side_deg";
+  if (!history.empty())
+    for (const Metric& m : history[0].eval.metrics) out += "," + m.name;
+  out += ",diverged_episodes,control_steps,eval_control_steps,wall_seconds\n";
   for (const CodesignRecord& r : history) {
     // The last incumbent re-scored this round (empty when none was).
     const std::string centre = r.refreshed.empty() ? "," : fmt::format("{},{}", r.refreshed.back().first,
                                                                        csv_number(r.refreshed.back().second));
-    out += fmt::format("{}{},{},{},{},{},{},{},{},{},{},{},{:.3f}\n", r.round, degree_cells(r.orientation),
-                       csv_number(r.score), csv_number(r.score_se), centre, csv_number(r.best_score),
-                       csv_number(rad_to_deg(r.region_length)), csv_number(r.eval.success_rate), csv_number(r.eval.speed),
-                       r.eval.targets_reached, r.control_steps, r.eval_control_steps, r.wall_seconds);
+    out += fmt::format("{}{},{},{},{},{},{}", r.round, degree_cells(r.orientation), csv_number(r.score),
+                       csv_number(r.score_se), centre, csv_number(r.best_score), csv_number(rad_to_deg(r.region_length)));
+    for (const Metric& m : r.eval.metrics) out += "," + csv_number(m.value);
+    out += fmt::format(",{},{},{},{:.3f}\n", r.eval.diverged, r.control_steps, r.eval_control_steps, r.wall_seconds);
   }
   return out;
 }

@@ -38,7 +38,7 @@
 #include "engine/learn/ppo_update.h"
 #include "engine/model/project.h"
 #include "engine/task/environment.h"
-#include "engine/task/nav_summary.h"
+#include "engine/task/task_metrics.h"
 
 namespace squama {
 
@@ -65,7 +65,7 @@ struct CodesignRecord {
   std::vector<double> orientation;  // rad, every link
   double score = 0.0;               // mean evaluation return
   double score_se = 0.0;            // its standard error over the episodes
-  NavSummary eval;
+  TaskSummary eval;                 // the task's metrics over the evaluation episodes
   // Earlier rounds' designs (the incumbent) re-scored this round by the
   // controller that scored this one: (round, mean evaluation return).
   std::vector<std::pair<int, double>> refreshed;
@@ -89,12 +89,12 @@ CodesignResult run_codesign(const Project& project, const DesignEnvFactory& make
 // The run's final evaluation, written to DIR/eval.json: policy.json (the
 // controller that gave the best design its score) on the best design, on
 // `episodes` fresh episodes (seed: the PPO seed + 2,000,003). For a finished run.
-NavSummary codesign_final_eval(const DesignEnvFactory& make_env, const CodesignOptions& options,
+TaskSummary codesign_final_eval(const DesignEnvFactory& make_env, const CodesignOptions& options,
                                const CodesignResult& result, int episodes = 16);
 
 // design_history.csv of a co-design run: iteration, <link>_deg..., score,
 // score_se, centre (the round re-scored), centre_score, best_score,
-// tr_side_deg, success_rate, speed_m_s, targets_reached, control_steps,
+// tr_side_deg, <the task's metrics>, diverged_episodes, control_steps,
 // eval_control_steps, wall_seconds.
 std::string codesign_history_csv(const Project& project, const std::vector<CodesignRecord>& history);
 

@@ -56,13 +56,15 @@ json config_json(const PpoConfig& c) {
 }  // namespace
 
 std::string curves_csv(const std::vector<CurveRow>& rows) {
-  std::string out =
-      "iteration,control_steps,mean_return,success_rate,speed_m_s,speed_body_lengths_s,episodes,"
-      "wall_seconds\n";
-  for (const CurveRow& r : rows)
-    out += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.3f}\n", r.iteration,
-                       r.control_steps, r.mean_return, r.success_rate, r.speed,
-                       r.speed_body_lengths, r.episodes, r.wall_seconds);
+  std::string out = "iteration,control_steps,mean_return";
+  if (!rows.empty())
+    for (const Metric& m : rows[0].metrics) out += "," + m.name;
+  out += ",episodes,wall_seconds\n";
+  for (const CurveRow& r : rows) {
+    out += fmt::format("{},{},{:.6g}", r.iteration, r.control_steps, r.mean_return);
+    for (const Metric& m : r.metrics) out += fmt::format(",{:.6g}", m.value);
+    out += fmt::format(",{},{:.3f}\n", r.episodes, r.wall_seconds);
+  }
   return out;
 }
 
@@ -71,11 +73,15 @@ json checkpoint_json(const PpoConfig& cfg, const PpoState& s, const std::vector<
   json rng_envs = json::array();
   for (const EnvSlot& e : slots)
     rng_envs.push_back({{"task", e.task_rng.state()}, {"noise", e.noise_rng.state()}});
-  json rows = json::array();
-  for (const CurveRow& r : curves)
-    rows.push_back({r.iteration, r.control_steps, r.mean_return, r.success_rate, r.speed,
-                    r.speed_body_lengths, r.episodes, r.wall_seconds});
-  return {{"format", "squama-checkpoint-1"},
+  json rows = json::array(), names = json::array();
+  if (!curves.empty())
+    for (const Metric& m : curves[0].metrics) names.push_back(m.name);
+  for (const CurveRow& r : curves) {
+    json values = json::array();
+    for (const Metric& m : r.metrics) values.push_back(m.value);
+    rows.push_back({r.iteration, r.control_steps, r.mean_return, values, r.episodes, r.wall_seconds});
+  }
+  return {{"format", "squama-checkpoint-2"},
           {"config", config_json(cfg)},
           {"iteration", s.iteration},
           {"control_steps", s.control_steps},
@@ -85,6 +91,7 @@ json checkpoint_json(const PpoConfig& cfg, const PpoState& s, const std::vector<
           {"obs_rms", rms_json(s.obs_norm.stats)},
           {"return_rms", rms_json(s.rewards.stats)},
           {"rng", {{"shuffle", s.shuffle_rng.state()}, {"envs", rng_envs}}},
+          {"curve_metrics", names},
           {"curves", rows}};
 }
 
@@ -92,8 +99,8 @@ void restore_checkpoint(const std::string& file, const json& doc, const PpoConfi
                         std::vector<EnvSlot>& slots, std::vector<CurveRow>& curves,
                         double& wall_seconds) {
   try {
-    if (doc.value("format", "") != "squama-checkpoint-1")
-      throw_user_error(file, 0, "format", "must be \"squama-checkpoint-1\"");
+    if (doc.value("format", "") != "squama-checkpoint-2")
+      throw_user_error(file, 0, "format", "must be \"squama-checkpoint-2\" (written by this squama version)");
     const json want = config_json(cfg);
     for (auto it = want.begin(); it != want.end(); ++it)
       if (doc.at("config").at(it.key()) != it.value())
@@ -136,10 +143,17 @@ void restore_checkpoint(const std::string& file, const json& doc, const PpoConfi
       slots[e].noise_rng.set_state(envs[e].at("noise").get<Rng::State>());
     }
     curves.clear();
-    for (const json& r : doc.at("curves"))
-      curves.push_back({r.at(0).get<int>(), r.at(1).get<long long>(), r.at(2).get<double>(),
-                        r.at(3).get<double>(), r.at(4).get<double>(), r.at(5).get<double>(),
-                        r.at(7).get<double>(), r.at(6).get<int>()});
+    const std::vector<std::string> names = doc.at("curve_metrics").get<std::vector<std::string>>();
+    for (const json& r : doc.at("curves")) {
+      CurveRow c{r.at(0).get<int>(), r.at(1).get<long long>(), r.at(2).get<double>(), {}, r.at(4).get<int>(),
+                 r.at(5).get<double>()};
+      const std::vector<double> values = r.at(3).get<std::vector<double>>();
+      if (values.size() != names.size())
+        throw_user_error(file, 0, "curves", fmt::format("row {}: {} metric values for {} names (curve_metrics)",
+                                                        curves.size(), values.size(), names.size()));
+      for (size_t i = 0; i < names.size(); ++i) c.metrics.push_back({names[i], values[i]});
+      curves.push_back(std::move(c));
+    }
   } catch (const json::exception& e) {
     throw_user_error(file, 0, "checkpoint", e.what());
   }

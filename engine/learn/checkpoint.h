@@ -1,4 +1,4 @@
-// A training checkpoint (format "squama-checkpoint-1"), taken between
+// A training checkpoint (format "squama-checkpoint-2"), taken between
 // iterations: every parameter, Adam's moments and step count, both
 // normalizers, every random stream (minibatch shuffles, each environment's
 // task and noise streams), the iteration and step counters, the learning
@@ -14,13 +14,19 @@
 
 namespace squama {
 
+// One iteration of a learning curve: the rollout's completed episodes,
+// summarized by the task (its metrics, the same names every row).
 struct CurveRow {
   int iteration = 0;
   long long control_steps = 0;
-  double mean_return = 0, success_rate = 0, speed = 0, speed_body_lengths = 0, wall_seconds = 0;
+  double mean_return = 0;
+  std::vector<Metric> metrics;
   int episodes = 0;
+  double wall_seconds = 0;
 };
 
+// curves.csv: iteration, control_steps, mean_return, <the task's metrics>,
+// episodes, wall_seconds.
 std::string curves_csv(const std::vector<CurveRow>& rows);
 
 nlohmann::json checkpoint_json(const PpoConfig& cfg, const PpoState& state,

@@ -59,7 +59,7 @@ Evaluation evaluate(Environment& env, const ActionRule& rule, int episodes, std:
     out.episodes.push_back(env.metrics());
     out.returns.push_back(total);
   }
-  out.summary = summarize_navigation(out.episodes, out.returns, env.body_length());
+  out.summary = env.summarize(out.episodes, out.returns);
   return out;
 }
 

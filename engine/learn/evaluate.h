@@ -10,7 +10,6 @@
 
 #include "engine/learn/policy_json.h"
 #include "engine/task/environment.h"
-#include "engine/task/nav_summary.h"
 
 namespace squama {
 
@@ -26,8 +25,8 @@ ActionRule random_actions(int actions, std::uint64_t seed);  // uniform in [-1, 
 using StepObserver = std::function<void(int episode, int step, const Environment& env)>;
 
 struct Evaluation {
-  NavSummary summary;
-  std::vector<NavMetrics> episodes;
+  TaskSummary summary;
+  std::vector<EpisodeMetrics> episodes;
   std::vector<double> returns;
   long long control_steps = 0;  // simulated, over all episodes
   // Standard error of the mean return (sample std / sqrt(episodes); 0 for one episode).

@@ -66,13 +66,13 @@ IterationStats ppo_iteration(PpoState& st, std::vector<EnvSlot>& slots, const Pp
                 b.ret.data() + at);
   }
 
-  std::vector<NavMetrics> metrics;
+  std::vector<EpisodeMetrics> metrics;
   std::vector<double> returns;
   for (const EpisodeRecord& r : b.episodes) {
     metrics.push_back(r.metrics);
     returns.push_back(r.episode_return);
   }
-  out.nav = summarize_navigation(metrics, returns, slots[0].env->body_length());
+  out.summary = slots[0].env->summarize(metrics, returns);
 
   x.order.resize(n);
   const int mbsize = std::max(1, n / cfg.minibatches);

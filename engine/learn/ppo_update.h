@@ -8,7 +8,7 @@
 #include "engine/learn/ppo_config.h"
 #include "engine/learn/ppo_loss.h"
 #include "engine/learn/rollout.h"
-#include "engine/task/nav_summary.h"
+#include "engine/task/task_metrics.h"
 
 namespace squama {
 
@@ -29,7 +29,7 @@ struct PpoState {
 PpoState make_ppo_state(const PpoConfig& cfg, int observations, int actions, int design_inputs = 0);
 
 struct IterationStats {
-  NavSummary nav;     // over the episodes completed in the rollout
+  TaskSummary summary;  // over the episodes completed in the rollout
   PpoLossParts loss;  // of the last minibatch
   double learning_rate = 0;
   double grad_norm = 0;  // before clipping, last minibatch

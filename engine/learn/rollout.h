@@ -36,7 +36,7 @@ std::vector<EnvSlot> make_env_slots(int envs, std::uint64_t seed,
 
 struct EpisodeRecord {
   double episode_return = 0.0;  // unscaled reward sum
-  NavMetrics metrics;
+  EpisodeMetrics metrics;
 };
 
 struct RolloutBuffer {

@@ -40,9 +40,8 @@ TrainRunResult train_run(const PpoConfig& cfg,
     IterationStats it = ppo_iteration(st, slots, cfg, opt.workers, scratch);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++done_here;
-    const NavSummary& n = it.nav;
-    out.curves.push_back({st.iteration, st.control_steps, n.mean_return, n.success_rate, n.speed,
-                          n.speed_body_lengths, wall, n.episodes});
+    const TaskSummary& n = it.summary;
+    out.curves.push_back({st.iteration, st.control_steps, n.mean_return, n.metrics, n.episodes, wall});
     if (!opt.out_dir.empty()) {
       write_file_atomic(dir / "curves.csv", curves_csv(out.curves));
       write_policy();
@@ -51,10 +50,8 @@ TrainRunResult train_run(const PpoConfig& cfg,
     if (opt.progress) {
       const double eta = wall / st.iteration * (iterations - st.iteration);
       opt.progress(
-          fmt::format("iter {}/{}  steps {}  return {:.3f}  success {:.2f}  speed {:.4f} m/s  "
-                      "lr {:.2e}  wall {:.0f} s  ETA {:.0f} s",
-                      st.iteration, iterations, st.control_steps, n.mean_return, n.success_rate,
-                      n.speed, it.learning_rate, wall, eta));
+          fmt::format("iter {}/{}  steps {}  {}  lr {:.2e}  wall {:.0f} s  ETA {:.0f} s", st.iteration,
+                      iterations, st.control_steps, summary_text(n), it.learning_rate, wall, eta));
     }
   }
   out.finished = st.iteration >= iterations;
@@ -64,7 +61,7 @@ TrainRunResult train_run(const PpoConfig& cfg,
   out.eval = evaluate(*env, deterministic_policy(policy), opt.eval_episodes, opt.eval_seed);
   if (!opt.out_dir.empty()) {
     write_policy();
-    nlohmann::json e = nav_summary_json(out.eval.summary);
+    nlohmann::json e = task_summary_json(out.eval.summary);
     e["policy"] = "deterministic (actor mean)";
     e["seed"] = opt.eval_seed;
     e["control_steps_trained"] = st.control_steps;

@@ -35,7 +35,10 @@ class DesignStageEnvironment final : public Environment {
   void reset(Rng& rng) override;
   void observe(double* obs) const override;
   StepResult step(const double* action, Rng& rng) override;
-  const NavMetrics& metrics() const override { return inner_->metrics(); }
+  EpisodeMetrics metrics() const override { return inner_->metrics(); }
+  TaskSummary summarize(const std::vector<EpisodeMetrics>& episodes, const std::vector<double>& returns) const override {
+    return inner_->summarize(episodes, returns);
+  }
 
   // The design of the current (or last) episode [rad, every link].
   const std::vector<double>& design() const { return design_; }

@@ -1,14 +1,14 @@
 // A control task over a simulated robot, as reinforcement learning sees it:
 // reset, observe, step (reward, done). One Environment per rollout slot; it
 // owns its per-worker state (e.g. a Simulator on a shared SimModel) and draws
-// randomness only from the Rng it is handed.
-//
-// Navigation metrics (every task here reaches targets): an episode ends with
-// one target pending unless it ended on an arrival.
+// randomness only from the Rng it is handed. What it reports about an
+// episode is task-generic (task_metrics.h): its own sums, and a summary of
+// named metrics over episodes.
 #pragma once
 
 #include <vector>
 
+#include "engine/task/task_metrics.h"
 #include "engine/util/rng.h"
 
 namespace squama {
@@ -18,14 +18,6 @@ struct StepResult {
   bool terminated = false;  // a true end (e.g. the simulation diverged): no bootstrap
   bool truncated = false;   // the episode's time limit
   bool done() const { return terminated || truncated; }
-};
-
-struct NavMetrics {
-  int targets_reached = 0;
-  double completed_distance = 0.0;  // m, start-to-target distances of reached targets
-  double completed_time = 0.0;      // s, time spent on reached targets
-  double seconds = 0.0;             // s, episode length so far
-  bool diverged = false;
 };
 
 class Environment {
@@ -54,7 +46,12 @@ class Environment {
   // Applies an action (action_size() values, clipped to [-1, 1]) for one
   // control period.
   virtual StepResult step(const double* action, Rng& rng) = 0;
-  virtual const NavMetrics& metrics() const = 0;
+  // The current (or last) episode's metrics.
+  virtual EpisodeMetrics metrics() const = 0;
+  // Episodes of this task (metrics() of each, and their returns) as named
+  // metrics: the same names, in the same order, for any set of episodes.
+  virtual TaskSummary summarize(const std::vector<EpisodeMetrics>& episodes,
+                                const std::vector<double>& returns) const = 0;
 };
 
 }  // namespace squama

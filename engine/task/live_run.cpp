@@ -60,7 +60,7 @@ void LiveRun::record() {
   sim.contact_forces(force_buffer_);
   if (nav_) {
     f.targets.push_back(nav_->target());
-    f.targets_reached = nav_->metrics().targets_reached;
+    f.targets_reached = nav_->nav_metrics().targets_reached;
   }
   const std::vector<ContactPoint>& contacts = sim.model().contacts();
   f.forces.reserve(contacts.size());

@@ -1,43 +1,40 @@
 #include "engine/task/nav_summary.h"
 
+#include <fmt/format.h>
+
 namespace squama {
 
-NavSummary summarize_navigation(const std::vector<NavMetrics>& metrics,
-                                const std::vector<double>& returns, double body_length) {
-  NavSummary s;
-  s.episodes = static_cast<int>(metrics.size());
-  double distance = 0, time = 0, seconds = 0;
-  for (const NavMetrics& m : metrics) {
-    s.targets_reached += m.targets_reached;
-    s.diverged += m.diverged ? 1 : 0;
-    distance += m.completed_distance;
-    time += m.completed_time;
+EpisodeMetrics nav_episode_metrics(const NavMetrics& m) {
+  return {{static_cast<double>(m.targets_reached), m.completed_distance, m.completed_time}, m.seconds, m.diverged};
+}
+
+TaskSummary summarize_navigation(const std::vector<EpisodeMetrics>& episodes, const std::vector<double>& returns,
+                                 double body_length) {
+  TaskSummary s = summary_base(episodes, returns);
+  double targets = 0, distance = 0, time = 0, seconds = 0;
+  for (const EpisodeMetrics& m : episodes) {
+    targets += m.sums.at(0);
+    distance += m.sums.at(1);
+    time += m.sums.at(2);
     seconds += m.seconds;
   }
-  if (seconds > 0) s.net_speed = distance / seconds;
-  for (double r : returns) s.mean_return += r;
-  if (!returns.empty()) s.mean_return /= double(returns.size());
-  if (s.episodes > 0) {
-    s.success_rate = double(s.targets_reached) / double(s.targets_reached + s.episodes);
-    s.targets_per_episode = double(s.targets_reached) / s.episodes;
-  }
-  if (time > 0) {
-    s.speed = distance / time;
-    s.speed_body_lengths = s.speed / body_length;
-  }
+  const double n = s.episodes;
+  const double speed = time > 0 ? distance / time : 0.0;
+  s.metrics = {{"success_rate", n > 0 ? targets / (targets + n) : 0.0},
+               {"speed_m_s", speed},
+               {"net_speed_m_s", seconds > 0 ? distance / seconds : 0.0},
+               {"targets_reached", targets},
+               {"targets_per_episode", n > 0 ? targets / n : 0.0},
+               {"speed_body_lengths_s", speed / body_length}};
   return s;
 }
 
-nlohmann::json nav_summary_json(const NavSummary& s) {
-  return {{"episodes", s.episodes},
-          {"targets_reached", s.targets_reached},
-          {"targets_per_episode", s.targets_per_episode},
-          {"success_rate", s.success_rate},
-          {"speed_m_s", s.speed},
-          {"speed_body_lengths_s", s.speed_body_lengths},
-          {"net_speed_m_s", s.net_speed},
-          {"mean_return", s.mean_return},
-          {"diverged_episodes", s.diverged}};
+std::string nav_summary_line(const TaskSummary& s) {
+  return fmt::format(
+      "success rate {:.3f}, {:.0f} targets in {} episodes, speed {:.4f} m/s ({:.4f} body lengths/s), net speed "
+      "{:.4f} m/s{}",
+      s["success_rate"], s["targets_reached"], s.episodes, s["speed_m_s"], s["speed_body_lengths_s"],
+      s["net_speed_m_s"], s.diverged > 0 ? fmt::format(" ({} diverged)", s.diverged) : "");
 }
 
 }  // namespace squama

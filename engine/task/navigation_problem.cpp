@@ -60,7 +60,7 @@ void NavTrajectory::record(int episode, int step, const PointNavigation& env) {
   env.simulator().joint_angles(q);
   csv += fmt::format("{},{},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}", episode, step,
                      env.simulator().time(), poses[0].x, poses[0].y, poses[0].theta, env.target().x,
-                     env.target().y, env.metrics().targets_reached);
+                     env.target().y, env.nav_metrics().targets_reached);
   for (double v : q) csv += fmt::format(",{:.6f}", v);
   csv += "\n";
 }

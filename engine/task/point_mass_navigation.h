@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/task/environment.h"
+#include "engine/task/nav_summary.h"
 #include "engine/util/vec2.h"
 
 namespace squama {
@@ -37,7 +38,11 @@ class PointMassNavigation final : public Environment {
   void reset(Rng& rng) override;
   void observe(double* obs) const override;
   StepResult step(const double* action, Rng& rng) override;
-  const NavMetrics& metrics() const override { return metrics_; }
+  EpisodeMetrics metrics() const override { return nav_episode_metrics(metrics_); }
+  TaskSummary summarize(const std::vector<EpisodeMetrics>& episodes, const std::vector<double>& returns) const override {
+    return summarize_navigation(episodes, returns, body_length());
+  }
+  const NavMetrics& nav_metrics() const { return metrics_; }
 
  private:
   void new_goal(Rng& rng);

@@ -19,6 +19,7 @@
 
 #include "engine/sim/simulator.h"
 #include "engine/task/environment.h"
+#include "engine/task/nav_summary.h"
 
 namespace squama {
 
@@ -38,7 +39,11 @@ class PointNavigation final : public Environment {
   void reset(Rng& rng) override;
   void observe(double* obs) const override;
   StepResult step(const double* action, Rng& rng) override;
-  const NavMetrics& metrics() const override { return metrics_; }
+  EpisodeMetrics metrics() const override { return nav_episode_metrics(metrics_); }
+  TaskSummary summarize(const std::vector<EpisodeMetrics>& episodes, const std::vector<double>& returns) const override {
+    return summarize_navigation(episodes, returns, body_length());
+  }
+  const NavMetrics& nav_metrics() const { return metrics_; }
 
   // step() in three phases, for a viewer that draws every physics step:
   // begin_step(action), advance() steps_per_control() times (it throws

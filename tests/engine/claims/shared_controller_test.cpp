@@ -45,21 +45,21 @@ TEST_CASE("claim: PPO learns point navigation on the Simbody robot, and nearby d
     std::unique_ptr<Environment> env = nav.make_env(rad);
     return evaluate(*env, deterministic_policy(policy), 16, 7).summary;
   };
-  const NavSummary nominal = score({0, 0, 0});
-  const NavSummary zero = [&] {
+  const TaskSummary nominal = score({0, 0, 0});
+  const TaskSummary zero = [&] {
     std::unique_ptr<Environment> env = nav.make_env();
     return evaluate(*env, zero_actions(), 16, 7).summary;
   }();
-  const NavSummary random = [&] {
+  const TaskSummary random = [&] {
     std::unique_ptr<Environment> env = nav.make_env();
     return evaluate(*env, random_actions(2, 7), 16, 7).summary;
   }();
-  INFO("trained " << nominal.mean_return << " (success " << nominal.success_rate << "), zero " << zero.mean_return
-                  << ", random " << random.mean_return << " (success " << random.success_rate << ")");
+  INFO("trained " << nominal.mean_return << " (success " << nominal["success_rate"] << "), zero " << zero.mean_return
+                  << ", random " << random.mean_return << " (success " << random["success_rate"] << ")");
   CHECK(nominal.mean_return > 8.0);
-  CHECK(nominal.success_rate > 0.6);
+  CHECK(nominal["success_rate"] > 0.6);
   CHECK(nominal.mean_return > zero.mean_return + 8.0);
-  CHECK(nominal.success_rate > random.success_rate + 0.4);
+  CHECK(nominal["success_rate"] > random["success_rate"] + 0.4);
 
   const std::vector<std::vector<double>> nearby = {{10, 0, 0},   {15, 0, 0},   {0, 0, 15},
                                                    {15, 15, 15}, {-15, 15, -15}, {-15, -15, -15}};

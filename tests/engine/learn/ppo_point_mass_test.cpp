@@ -36,14 +36,14 @@ TEST_CASE("ppo: solves point-mass navigation - 3+ targets per 10 s episode at 75
   PointMassNavigation env;
   Evaluation zero = evaluate(env, zero_actions(), 20, 99);
   Evaluation random = evaluate(env, random_actions(2, 1), 20, 99);
-  INFO("trained " << r.eval.summary.targets_per_episode << " targets/episode, success "
-                  << r.eval.summary.success_rate << "; random "
-                  << random.summary.targets_per_episode << "; zero "
-                  << zero.summary.targets_per_episode);
-  CHECK(r.eval.summary.targets_per_episode >= 3.0);
-  CHECK(r.eval.summary.success_rate >= 0.75);
-  CHECK(zero.summary.targets_reached == 0);
-  CHECK(random.summary.targets_per_episode < 0.5);
+  INFO("trained " << r.eval.summary["targets_per_episode"] << " targets/episode, success "
+                  << r.eval.summary["success_rate"] << "; random "
+                  << random.summary["targets_per_episode"] << "; zero "
+                  << zero.summary["targets_per_episode"]);
+  CHECK(r.eval.summary["targets_per_episode"] >= 3.0);
+  CHECK(r.eval.summary["success_rate"] >= 0.75);
+  CHECK(zero.summary["targets_reached"] == 0);
+  CHECK(random.summary["targets_per_episode"] < 0.5);
 }
 
 TEST_CASE("ppo: same seed gives the same parameters bit for bit with 1 or 2 workers") {

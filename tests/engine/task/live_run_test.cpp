@@ -152,7 +152,7 @@ TEST_CASE("live run: point navigation plays the task exactly as the environment 
   CHECK(live.current().links[0] == poses[0]);
   CHECK(live.current().links[2] == poses[2]);
   CHECK(live.current().targets[0].x == direct.target().x);
-  CHECK(live.current().targets_reached == direct.metrics().targets_reached);
+  CHECK(live.current().targets_reached == direct.nav_metrics().targets_reached);
 }
 
 TEST_CASE("live run: a navigation target is replaced on every arrival and counted") {

@@ -48,7 +48,7 @@ TEST_CASE("point navigation: the reward sums to progress in body lengths plus ar
   const double a[2] = {1.0, -1.0}, b[2] = {-1.0, 1.0};
   for (int k = 0; k < 8; ++k) total += env->step(k % 2 ? a : b, rng).reward;
   const double now = norm(pn.target() - pn.head());
-  REQUIRE(env->metrics().targets_reached == 0);  // no arrival: the sum is the progress alone
+  REQUIRE(env->metrics().sums.at(0) == 0);  // no arrival: the sum is the progress alone
   CHECK(total == Approx((start - now) / 0.3).margin(1e-9));
   CHECK(env->metrics().seconds == Approx(4.0));
 
@@ -63,7 +63,7 @@ TEST_CASE("point navigation: the reward sums to progress in body lengths plus ar
   const Vec2 old_target = near.target();
   const double zero[2] = {0.0, 0.0};
   const double reward = near_env->step(zero, rng2).reward;
-  CHECK(near_env->metrics().targets_reached == 1);
+  CHECK(near_env->metrics().sums.at(0) == 1);
   CHECK(reward == Approx((0.01 - norm(old_target - near.head())) / 0.3 + 1.0).margin(1e-9));
   CHECK(norm(near.target() - old_target) > 1e-6);
 }
