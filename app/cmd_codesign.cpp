@@ -77,11 +77,11 @@ void add_codesign_command(CLI::App& app) {
                  o->project, c.method, c.designs, c.ppo_iterations_per_design, c.warmup_iterations,
                  (static_cast<long long>(c.designs) * c.ppo_iterations_per_design + c.warmup_iterations) * c.ppo.batch(),
                  c.workers);
-    const CodesignResult r =
+    const DesignRunResult r =
         run_codesign(p, [&nav](const std::vector<double>& d) { return nav.make_env(d); }, c);
 
-    const CodesignRecord& start = r.history.front();
-    const CodesignRecord& best = r.history[static_cast<size_t>(r.best)];
+    const DesignRecord& start = r.history.front();
+    const DesignRecord& best = r.history[static_cast<size_t>(r.best)];
     Project best_project = p;
     best_project.design.orientation = best.orientation;
     write_project(best_project, o->out + "/project.toml");

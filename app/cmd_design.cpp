@@ -44,7 +44,7 @@ struct Setup {
 
 // One search into `dir`, and its best design as a runnable folder (project.toml
 // with the design applied, trajectory.csv, summary.json, run.json).
-DesignSearchResult search_into(const Setup& setup, const ScaleLibrary& scales, const std::string& method,
+DesignRunResult search_into(const Setup& setup, const ScaleLibrary& scales, const std::string& method,
                                std::uint64_t seed, const std::string& dir, const Options& o, const std::string& prefix) {
   const auto t0 = std::chrono::steady_clock::now();
   const Project& p = setup.project;
@@ -57,7 +57,7 @@ DesignSearchResult search_into(const Setup& setup, const ScaleLibrary& scales, c
   fmt::print(stderr, "{}design {}: {}, seed {}, {} evaluations ({}, {:.0f} s of gait each) in rounds of {} on {} workers\n",
                prefix, o.project, method, static_cast<unsigned long long>(seed), s.evaluations,
                s.score_name, p.sim.duration, s.batch, setup.workers);
-  const DesignSearchResult r = run_design_search(p, setup.objective, s);
+  const DesignRunResult r = run_design_search(p, setup.objective, s);
 
   const DesignRecord& best = r.history[static_cast<size_t>(r.best)];
   Project best_project = p;
@@ -156,7 +156,7 @@ void add_design_command(CLI::App& app) {
       return;
     }
     const std::string method = o->method.empty() ? p.optimizer.method : o->method;
-    const DesignSearchResult r = search_into(setup, scales, method, o->seed.value_or(p.optimizer.seed), o->out, *o, "");
+    const DesignRunResult r = search_into(setup, scales, method, o->seed.value_or(p.optimizer.seed), o->out, *o, "");
     const DesignRecord& start = r.history.front();
     const DesignRecord& best = r.history[static_cast<size_t>(r.best)];
     fmt::print("{:<22} {:<34} {}\n", "", "orientation (deg)", s.score_name);

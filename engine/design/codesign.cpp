@@ -11,6 +11,7 @@
 #include "engine/model/codesign_method.h"
 #include "engine/design/command_proposer.h"
 #include "engine/design/design_method.h"
+#include "engine/design/design_loop.h"
 #include "engine/design/design_table.h"
 #include "engine/design/free_links.h"
 #include "engine/design/trust_region.h"
@@ -33,7 +34,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
-CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, const CodesignOptions& o) {
+DesignRunResult run_codesign(const Project& p, const DesignEnvFactory& make_env, const CodesignOptions& o) {
   const CodesignMethodInfo& info = codesign_method(o.method, "method");
   const std::string method_name = info.name;
   if (o.designs < 1) throw UserError("designs: must be at least 1");
@@ -86,83 +87,42 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
   PpoState st = make_ppo_state(cfg, observations, actions, design_inputs);
   const std::uint64_t eval_seed = cfg.seed + 1'000'003;
 
-  // Resume: the recorded rounds and the controller after the last of them.
-  const fs::path dir(o.out_dir), ckpt = dir / "checkpoint.json";
-  std::vector<CodesignRecord> cached;
-  if (o.resume) {
-    if (!fs::exists(ckpt)) throw UserError(ckpt.string() + ": no checkpoint to resume (run without --resume first)");
-    const std::string file = ckpt.string();
-    const nlohmann::json j = parse_json_text(file, read_file(ckpt));
-    auto expect = [&](const char* key, const nlohmann::json& want) {
-      if (!j.contains(key) || j[key] != want)
-        throw UserError(fmt::format("{}: {}: the checkpoint has {}, this run {} (resume with the same options)", file,
-                                    key, j.contains(key) ? j[key].dump() : "nothing", want.dump()));
-    };
-    expect("format", kFormat);
-    expect("method", method_name);
-    expect("designs", o.designs);
-    expect("ppo_iterations_per_design", o.ppo_iterations_per_design);
-    expect("eval_episodes", o.eval_episodes);
-    expect("warmup_iterations", o.warmup_iterations);
-    try {
-    for (const auto& r : j.at("records")) {
-      CodesignRecord c;
-      c.round = r.at("round").get<int>();
-      c.orientation = r.at("orientation_rad").get<std::vector<double>>();
-      if (c.orientation.size() != p.links.size())
-        throw UserError(fmt::format("{}: records[{}].orientation_rad: expected {} numbers (one per link), found {}",
-                                    file, cached.size(), p.links.size(), c.orientation.size()));
-      for (double v : c.orientation)
-        if (!std::isfinite(v))
-          throw UserError(fmt::format("{}: records[{}].orientation_rad: expected finite numbers", file, cached.size()));
-      c.score = r.at("score").get<double>();
-      c.score_se = r.at("score_se").get<double>();
-      for (const auto& f : r.at("refreshed")) {
-        const int at = f.at(0).get<int>();
-        if (at < 0 || at >= static_cast<int>(cached.size()))
-          throw UserError(fmt::format("{}: records[{}].refreshed: round {} is not an earlier round", file, cached.size(), at));
-        c.refreshed.emplace_back(at, f.at(1).get<double>());
-      }
-      c.eval_control_steps = r.at("eval_control_steps").get<long long>();
-      c.eval = task_summary_from_record(r.at("eval"), fmt::format("{}: records[{}].eval", file, cached.size()));
-      c.control_steps = r.at("control_steps").get<long long>();
-      c.wall_seconds = r.at("wall_seconds").get<double>();
-      if (c.round != static_cast<int>(cached.size()) || !std::isfinite(c.score) || c.control_steps < 0 ||
-          c.eval_control_steps < 0 || (!cached.empty() && c.control_steps < cached.back().control_steps))
-        throw UserError(fmt::format("{}: records[{}]: round, score or step counts are not what squama codesign writes "
-                                    "(round {}, score {}, control_steps {})",
-                                    file, cached.size(), c.round, c.score, c.control_steps));
-      cached.push_back(c);
-    }
-    } catch (const nlohmann::json::exception& e) {
-      throw UserError(fmt::format("{}: records: {} (expected what squama codesign writes; delete the folder or run "
-                                  "without --resume)", file, e.what()));
-    }
+  // The shared loop: history, replay, incumbent, files, progress.
+  DesignLoopSettings ls;
+  ls.format = kFormat;
+  ls.identity = {{"command", "codesign"},
+                 {"method", method_name},
+                 {"seed", o.ppo.seed},
+                 {"designs", o.designs},
+                 {"ppo_iterations_per_design", o.ppo_iterations_per_design},
+                 {"eval_episodes", o.eval_episodes},
+                 {"warmup_iterations", o.warmup_iterations}};
+  ls.out_dir = o.out_dir;
+  ls.resume = o.resume;
+  ls.evaluations = o.designs;
+  ls.objective = "mean_eval_return";
+  ls.progress = o.progress;
+  DesignLoop loop(p, ls);
+  const fs::path dir(o.out_dir);
+  // Resume: the controller after the last recorded round (a controller per
+  // design starts afresh every round: nothing to restore).
+  if (o.resume && info.shared) {
+    const std::string file = (dir / "checkpoint.json").string();
+    if (!loop.payload().is_object() || !loop.payload().contains("ppo"))
+      throw UserError(file + ": payload.ppo: missing (expected the controller squama codesign writes)");
     std::vector<EnvSlot> slots = make_env_slots(cfg.envs, cfg.seed, [&] { return task_env(d0); });
     std::vector<CurveRow> curves;
     double wall = 0.0;
-    // A controller per design starts afresh every round: nothing to restore.
-    if (info.shared) restore_checkpoint(file, j.at("ppo"), cfg, st, slots, curves, wall);
+    restore_checkpoint(file, loop.payload()["ppo"], cfg, st, slots, curves, wall);
   }
 
-  CodesignResult out;
   Rng rng(o.ppo.seed, 0x5EED);
   PpoScratch scratch;
-  double wall = cached.empty() ? 0.0 : cached.back().wall_seconds;
+  const int recorded = loop.recorded();
   int done_here = 0, iterations_here = 0;
-  const auto t_start = std::chrono::steady_clock::now();
-  // Each evaluated design's latest score: refreshed ones replace older ones.
-  std::vector<double> latest;
-  std::vector<bool> fresh;  // scored by the current controller
-  long long eval_steps = cached.empty() ? 0 : cached.back().eval_control_steps;
-  long long train_steps = cached.empty() ? 0 : cached.back().control_steps;
+  long long eval_steps = 0, train_steps = 0;
+  double wall = 0.0;
 
-  auto incumbent = [&]() {
-    int b = -1;
-    for (size_t i = 0; i < latest.size(); ++i)
-      if (b < 0 || latest[i] > latest[static_cast<size_t>(b)]) b = static_cast<int>(i);
-    return b;
-  };
   // BodyGen-MLP: the design its deterministic policy chooses (set by score_design).
   std::vector<double> chosen = d0;
   auto score_design = [&](const std::vector<double>& d) {
@@ -196,82 +156,39 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
     write_file_atomic(fs::path(file).parent_path() / ("joint_" + fs::path(file).filename().string()),
                       policy_json(st.ac, st.obs_norm, raw, nlohmann::json::array()).dump(1) + "\n");
   };
-  auto write_outputs = [&](const std::vector<EnvSlot>& slots) {
-    write_file_atomic(dir / "design_history.csv", codesign_history_csv(p, out.history));
-    const CodesignRecord& b = out.history[static_cast<size_t>(out.best)];
-    nlohmann::json bj = {{"orientation_deg", to_degrees(b.orientation)}, {"orientation_rad", b.orientation},
-                         {"score", latest[static_cast<size_t>(out.best)]},
-                         {"objective", "mean_eval_return"},          {"round", b.round},
-                         {"method", method_name},                 {"seed", o.ppo.seed},
-                         {"eval", task_summary_json(b.eval)}};
-    write_file_atomic(dir / "best_design.json", bj.dump(2) + "\n");
-    write_policy(dir / "final_policy.json");
-    nlohmann::json ck = {{"format", kFormat},
-                         {"method", method_name},
-                         {"designs", o.designs},
-                         {"ppo_iterations_per_design", o.ppo_iterations_per_design},
-                         {"eval_episodes", o.eval_episodes},
-                         {"warmup_iterations", o.warmup_iterations},
-                         {"records", nlohmann::json::array()},
-                         {"ppo", checkpoint_json(cfg, st, slots, {}, wall)}};
-    for (const CodesignRecord& r : out.history) {
-      nlohmann::json refreshed = nlohmann::json::array();
-      for (const auto& [round, score] : r.refreshed) refreshed.push_back({round, score});
-      ck["records"].push_back({{"round", r.round},
-                               {"orientation_rad", r.orientation},
-                               {"score", r.score},
-                               {"score_se", r.score_se},
-                               {"refreshed", refreshed},
-                               {"eval", task_summary_record(r.eval)},
-                               {"control_steps", r.control_steps},
-                               {"eval_control_steps", r.eval_control_steps},
-                               {"wall_seconds", r.wall_seconds}});
-    }
-    write_file_atomic(dir / "checkpoint.json", ck.dump() + "\n");
-  };
 
   // A round into the history, and its scores to the method: the refreshed
   // incumbents (told again: they replace the older scores) and the new design.
-  auto commit = [&](const CodesignRecord& rec) {
+  auto commit = [&](const DesignRecord& rec) {
     std::vector<DesignVector> told;
     std::vector<double> scores;
-    std::fill(fresh.begin(), fresh.end(), false);
-    for (const auto& [round, score] : rec.refreshed) {
-      latest[static_cast<size_t>(round)] = score;
-      fresh[static_cast<size_t>(round)] = true;
-      told.push_back(free.free_part(out.history[static_cast<size_t>(round)].orientation));
+    for (const auto& [at, score] : rec.refreshed) {
+      told.push_back(free.free_part(loop.history()[static_cast<size_t>(at)].orientation));
       scores.push_back(score);
     }
-    out.history.push_back(rec);
-    latest.push_back(rec.score);
-    fresh.push_back(true);
-    told.push_back(free.free_part(rec.orientation));
-    scores.push_back(rec.score);
+    DesignRecord& back = loop.add(rec);
+    told.push_back(free.free_part(back.orientation));
+    scores.push_back(back.score);
     if (method) method->observe(told, scores);
-    out.best = incumbent();
-    CodesignRecord& back = out.history.back();
     back.region_length = method ? method->region_length() : kNaN;
-    back.best_score = latest[static_cast<size_t>(out.best)];
   };
 
   for (int round = 0; round < o.designs; ++round) {
     if (o.stop_after > 0 && done_here >= o.stop_after) break;
-    const bool replay = round < static_cast<int>(cached.size());
+    const bool replay = round < recorded;
     std::vector<double> d = d0;
     if (round > 0 && method) {
       // A method that is not a function of its Rng (an external program) is
       // not asked again for a recorded round.
-      if (replay && !method->replayable()) d = cached[static_cast<size_t>(round)].orientation;
+      if (replay && !method->replayable()) d = loop.recorded_design(round);
       else d = free.embed(method->propose(1, rng).at(0));
     }
-    if (joint && replay) d = cached[static_cast<size_t>(round)].orientation;  // chosen by the policy of its round
-    CodesignRecord rec;
+    if (joint && replay) d = loop.recorded_design(round);  // chosen by the policy of its round
     if (replay) {
-      rec = cached[static_cast<size_t>(round)];
-      if (rec.orientation != d)
-        throw UserError(fmt::format("{}: round {}: the replayed design differs from the recorded one (the project, "
-                                    "method or seed changed since the checkpoint)",
-                                    ckpt.string(), round));
+      const DesignRecord& rec = *loop.replay(round, d);
+      train_steps = rec.control_steps;
+      eval_steps = rec.eval_control_steps;
+      wall = rec.wall_seconds;
       commit(rec);
       continue;
     }
@@ -283,15 +200,15 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
       // A new controller, trained from scratch on this design alone.
       cfg.total_steps = static_cast<long long>(iterations) * cfg.batch();
       cfg.seed = o.ppo.seed * 1'000'039ULL + static_cast<std::uint64_t>(round);
-      const long long before = train_steps;
       st = make_ppo_state(cfg, observations, actions, design_inputs);
-      st.control_steps = before;
+      st.control_steps = train_steps;
     }
     for (int k = 0; k < iterations; ++k) ppo_iteration(st, slots, cfg, o.workers, scratch);
     train_steps = st.control_steps;
     iterations_here += iterations;
     const Evaluation ev = score_design(d);
     if (joint) d = chosen;
+    DesignRecord rec;
     rec.round = round;
     rec.orientation = d;
     rec.eval = ev.summary;
@@ -305,19 +222,21 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
     // score is a current one (at most 3 re-scorings a round).
     // (BodyGen-MLP has no incumbent to re-score: its rows are checkpoints of
     // one joint policy, which chooses the design itself.)
-    if (info.shared && !joint && !latest.empty()) {
-      std::vector<double> trial = latest;
-      std::vector<bool> now(latest.size(), false);
-      const int before = incumbent();
+    if (info.shared && !joint && loop.size() > 0) {
+      std::vector<double> trial;
+      for (int i = 0; i < loop.size(); ++i) trial.push_back(loop.latest(i));
+      std::vector<bool> now(trial.size(), false);
+      const int before = loop.best();
       trial.push_back(rec.score);
       now.push_back(true);
       for (int k = 0; k < 3; ++k) {
         size_t b = 0;
         for (size_t i = 1; i < trial.size(); ++i)
           if (trial[i] > trial[b]) b = i;
-        if (k == 0 && out.history[static_cast<size_t>(before)].orientation != d) b = static_cast<size_t>(before);
+        if (k == 0 && before >= 0 && loop.history()[static_cast<size_t>(before)].orientation != d)
+          b = static_cast<size_t>(before);
         if (now[b]) break;
-        const double refreshed = score_design(out.history[b].orientation).summary.mean_return;
+        const double refreshed = score_design(loop.history()[b].orientation).summary.mean_return;
         rec.refreshed.emplace_back(static_cast<int>(b), refreshed);
         trial[b] = refreshed;
         now[b] = true;
@@ -330,35 +249,25 @@ CodesignResult run_codesign(const Project& p, const DesignEnvFactory& make_env, 
     ++done_here;
     commit(rec);
     // policy.json: the controller that gave the best design its (current) score.
-    if (fresh[static_cast<size_t>(out.best)]) write_policy(dir / "policy.json");
-    write_outputs(slots);
-    if (o.progress) {
-      const CodesignRecord& b = out.history[static_cast<size_t>(out.best)];
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-      std::string line = fmt::format(
-          "design {}/{}  steps {}+{}  return {:.3f} ± {:.3f} ({})", round + 1, o.designs, train_steps, eval_steps,
-          rec.score, rec.score_se, metrics_text(rec.eval));
-      for (const auto& [r, score] : rec.refreshed) line += fmt::format("  centre r{} now {:.3f}", r, score);
-      line += fmt::format("  best {:.3f} at ({}) deg", latest[static_cast<size_t>(out.best)],
-                          degrees_text(b.orientation));
-      if (method && std::isfinite(out.history.back().region_length))
-        line += fmt::format("  tr {:.3g} deg", rad_to_deg(out.history.back().region_length));
-      // ETA by PPO iterations still to run (round 0 carries the warm-up).
-      const double per_iteration = elapsed / static_cast<double>(iterations_here);
-      long long left = 0;
-      for (int r = round + 1; r < o.designs; ++r) left += share(r);
-      line += fmt::format("  wall {:.0f} s  ETA {:.0f} s", wall, per_iteration * static_cast<double>(left));
-      o.progress(line);
-    }
+    if (loop.fresh(loop.best())) write_policy(dir / "policy.json");
+    write_policy(dir / "final_policy.json");
+    loop.write({{"ppo", checkpoint_json(cfg, st, slots, {}, wall)}});
+    const DesignRecord& last = loop.history().back();
+    std::string head = fmt::format("design {}/{}  steps {}+{}  return {:.3f} ± {:.3f} ({})", round + 1, o.designs,
+                                   train_steps, eval_steps, last.score, last.score_se, metrics_text(last.eval));
+    for (const auto& [r, score] : last.refreshed) head += fmt::format("  centre r{} now {:.3f}", r, score);
+    // ETA by PPO iterations still to run (round 0 carries the warm-up).
+    long long left = 0;
+    for (int r = round + 1; r < o.designs; ++r) left += share(r);
+    loop.progress(head, iterations_here, static_cast<double>(left));
   }
-  out.finished = static_cast<int>(out.history.size()) >= o.designs;
-  return out;
+  return loop.result();
 }
 
-TaskSummary codesign_final_eval(const DesignEnvFactory& make_env, const CodesignOptions& o, const CodesignResult& r,
+TaskSummary codesign_final_eval(const DesignEnvFactory& make_env, const CodesignOptions& o, const DesignRunResult& r,
                                int episodes) {
   const fs::path dir(o.out_dir);
-  const CodesignRecord& best = r.history.at(static_cast<size_t>(r.best));
+  const DesignRecord& best = r.history.at(static_cast<size_t>(r.best));
   const Policy policy = load_policy((dir / "policy.json").string());
   std::unique_ptr<Environment> env = make_env(best.orientation);
   const Evaluation e = evaluate(*env, deterministic_policy(policy), episodes, o.ppo.seed + 2'000'003);
@@ -368,23 +277,6 @@ TaskSummary codesign_final_eval(const DesignEnvFactory& make_env, const Codesign
   j["control_steps"] = e.control_steps;
   write_file_atomic(dir / "eval.json", j.dump(2) + "\n");
   return e.summary;
-}
-
-std::string codesign_history_csv(const Project& p, const std::vector<CodesignRecord>& history) {
-  std::string out = "iteration" + link_degree_header(p) + ",score,score_se,centre,centre_score,best_score,tr_side_deg";
-  if (!history.empty())
-    for (const Metric& m : history[0].eval.metrics) out += "," + m.name;
-  out += ",diverged_episodes,control_steps,eval_control_steps,wall_seconds\n";
-  for (const CodesignRecord& r : history) {
-    // The last incumbent re-scored this round (empty when none was).
-    const std::string centre = r.refreshed.empty() ? "," : fmt::format("{},{}", r.refreshed.back().first,
-                                                                       csv_number(r.refreshed.back().second));
-    out += fmt::format("{}{},{},{},{},{},{}", r.round, degree_cells(r.orientation), csv_number(r.score),
-                       csv_number(r.score_se), centre, csv_number(r.best_score), csv_number(rad_to_deg(r.region_length)));
-    for (const Metric& m : r.eval.metrics) out += "," + csv_number(m.value);
-    out += fmt::format(",{},{},{},{:.3f}\n", r.eval.diverged, r.control_steps, r.eval_control_steps, r.wall_seconds);
-  }
-  return out;
 }
 
 }  // namespace squama

@@ -15,7 +15,7 @@ namespace squama {
 struct ComparisonRun {
   std::string method;
   std::uint64_t seed = 0;
-  DesignSearchResult result;
+  DesignRunResult result;
 };
 
 struct MethodSummary {

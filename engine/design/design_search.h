@@ -3,10 +3,11 @@
 // from the method (or NLopt's sequence), evaluated in parallel on `workers`
 // objectives, until `evaluations` designs are scored. After every round
 // DIR/design_history.csv, DIR/best_design.json and DIR/checkpoint.json are
-// written atomically (checkpoint last). With resume, the search replays
-// from DIR/checkpoint.json: methods are deterministic given their Rng and
-// the scores they were told, so recorded evaluations are answered from the
-// checkpoint and the result is identical to an uninterrupted run.
+// written atomically by the shared loop (design_loop.h). With resume, the
+// search replays from DIR/checkpoint.json: methods are deterministic given
+// their Rng and the scores they were told, so recorded evaluations are
+// answered from the checkpoint and the result is identical to an
+// uninterrupted run.
 //
 // Only the free links (not [design] frozen) are searched. A design whose
 // simulation diverges is recorded (diverged = 1, score empty) and the method
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/design/design_loop.h"
 #include "engine/design/design_objective.h"
 
 namespace squama {
@@ -37,31 +39,7 @@ struct DesignSearchOptions {
   int stop_after = 0;                   // > 0: stop after this many evaluations of this call (tests)
 };
 
-struct DesignRecord {
-  int evaluation = 0;
-  int round = 0;
-  int restart = 0;
-  std::vector<double> orientation;  // rad, every link
-  double score = 0.0;               // NaN when diverged
-  bool diverged = false;
-  double best_score = 0.0;          // best so far
-  double region_length = 0.0;       // trust region side [rad] after this round (NaN without one)
-  long control_steps = 0;           // cumulative
-  double wall_seconds = 0.0;        // cumulative
-};
-
-struct DesignSearchResult {
-  std::vector<DesignRecord> history;
-  int best = 0;  // index into history
-  bool finished = false;
-};
-
-DesignSearchResult run_design_search(const Project& project, const ObjectiveFactory& objective,
+DesignRunResult run_design_search(const Project& project, const ObjectiveFactory& objective,
                                      const DesignSearchOptions& options);
-
-// design_history.csv: iteration, evaluation, restart, <link>_deg..., score,
-// best_score, tr_side_deg, diverged, control_steps, wall_seconds
-// (iteration = round: the design history view plots over it).
-std::string design_history_csv(const Project& project, const std::vector<DesignRecord>& history);
 
 }  // namespace squama

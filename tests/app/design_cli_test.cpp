@@ -126,7 +126,7 @@ TEST_CASE("codesign cli: two rounds write a run folder with the best design and 
                         "project.toml", "run.json", "eval.json"})
     CHECK(fs::exists(out / f));
   const std::string history = squama::read_file(out / "design_history.csv");
-  CHECK(history.rfind("iteration,head_deg,mid_deg,tail_deg,score,score_se,centre,centre_score,best_score,tr_side_deg,success_rate", 0) == 0);
+  CHECK(history.rfind("iteration,evaluation,restart,head_deg,mid_deg,tail_deg,score,score_se,centre,centre_score,best_score,tr_side_deg,diverged,success_rate", 0) == 0);
   CHECK(std::count(history.begin(), history.end(), '\n') == 3);
   auto manifest = nlohmann::json::parse(squama::read_file(out / "run.json"));
   CHECK(manifest["control_steps"] == 2 * 2048);

@@ -58,11 +58,11 @@ CodesignOptions options(const std::string& method, int designs, const std::strin
 
 TEST_CASE("codesign: the trust region moves to strong designs while one controller keeps learning") {
   const CodesignOptions o = options("trust_region", 40, "codesign_tr");
-  const CodesignResult r = run_codesign(one_link(), stand_in(), o);
+  const DesignRunResult r = run_codesign(one_link(), stand_in(), o);
   REQUIRE(r.history.size() == 40);
   CHECK(r.finished);
   CHECK(r.history[0].orientation[0] == 5.0);
-  const CodesignRecord& best = r.history[static_cast<size_t>(r.best)];
+  const DesignRecord& best = r.history[static_cast<size_t>(r.best)];
   INFO("best design " << best.orientation[0] << " rad, return " << best.score << "; start " << r.history[0].score);
   CHECK(gain(best.orientation[0]) > 0.9);       // within ~35 deg of the optimum
   CHECK(best.score > r.history[0].score + 2.0);  // the warm-started controller got much better
@@ -76,21 +76,21 @@ TEST_CASE("codesign: the trust region moves to strong designs while one controll
 }
 
 TEST_CASE("codesign: the fixed baseline trains on the start design only, on the same budget") {
-  const CodesignResult r = run_codesign(one_link(), stand_in(), options("fixed", 6, "codesign_fixed"));
-  for (const CodesignRecord& rec : r.history) CHECK(rec.orientation[0] == 5.0);
+  const DesignRunResult r = run_codesign(one_link(), stand_in(), options("fixed", 6, "codesign_fixed"));
+  for (const DesignRecord& rec : r.history) CHECK(rec.orientation[0] == 5.0);
   CHECK(r.history.back().control_steps == 6 * 512);
 }
 
 TEST_CASE("codesign: a stopped run resumes to the uninterrupted result") {
   const CodesignOptions whole = options("trust_region", 8, "codesign_whole");
-  const CodesignResult full = run_codesign(one_link(), stand_in(), whole);
+  const DesignRunResult full = run_codesign(one_link(), stand_in(), whole);
   CodesignOptions part = options("trust_region", 8, "codesign_part");
   part.stop_after = 5;
-  const CodesignResult first = run_codesign(one_link(), stand_in(), part);
+  const DesignRunResult first = run_codesign(one_link(), stand_in(), part);
   CHECK_FALSE(first.finished);
   part.stop_after = 0;
   part.resume = true;
-  const CodesignResult rest = run_codesign(one_link(), stand_in(), part);
+  const DesignRunResult rest = run_codesign(one_link(), stand_in(), part);
   REQUIRE(rest.history.size() == full.history.size());
   for (size_t i = 0; i < full.history.size(); ++i) {
     CHECK(rest.history[i].orientation == full.history[i].orientation);
@@ -106,7 +106,7 @@ TEST_CASE("codesign: every method spends the same training budget, and evaluatio
     INFO(m);
     CodesignOptions o = options(m, 6, std::string("codesign_budget_") + m);
     o.warmup_iterations = 2;
-    const CodesignResult r = run_codesign(one_link(), stand_in(), o);
+    const DesignRunResult r = run_codesign(one_link(), stand_in(), o);
     REQUIRE(r.history.size() == 6);
     CHECK(r.history.back().control_steps == 8 * 512);
     // Every round scores its design on the evaluation episodes; shared
@@ -117,9 +117,9 @@ TEST_CASE("codesign: every method spends the same training budget, and evaluatio
       CHECK(r.history[0].control_steps == 2 * 512);
       CHECK(r.history[1].control_steps == 4 * 512);
       CHECK(r.history[2].control_steps == 5 * 512);
-      for (const CodesignRecord& rec : r.history) CHECK(rec.refreshed.empty());
+      for (const DesignRecord& rec : r.history) CHECK(rec.refreshed.empty());
     } else if (std::string(m) == "bodygen_mlp") {
-      for (const CodesignRecord& rec : r.history) CHECK(rec.refreshed.empty());  // no incumbent to re-score
+      for (const DesignRecord& rec : r.history) CHECK(rec.refreshed.empty());  // no incumbent to re-score
     } else if (std::string(m) != "fixed_rl") {
       CHECK(r.history[0].control_steps == 3 * 512);  // the warm-up on the start design
       for (size_t i = 1; i < r.history.size(); ++i) CHECK(r.history[i].refreshed.size() >= 1);  // the incumbent re-scored
@@ -133,7 +133,7 @@ TEST_CASE("codesign: an external proposer drives the shared controller, and a re
   o.proposer.command = "python3 '" + script + "' --step 30";
   o.proposer.problem = {{"robot", {{"links", {{{"name", "body"}, {"start_orientation_deg", 286.5}}}}}}};
   o.stop_after = 3;
-  const CodesignResult first = run_codesign(one_link(), stand_in(), o);
+  const DesignRunResult first = run_codesign(one_link(), stand_in(), o);
   CHECK(first.history.size() == 3);
   for (size_t i = 1; i < 3; ++i)
     CHECK(std::abs(wrap_pi(first.history[i].orientation[0] - first.history[i - 1].orientation[0])) <= 2 * deg_to_rad(30));
@@ -142,7 +142,7 @@ TEST_CASE("codesign: an external proposer drives the shared controller, and a re
   o.proposer.command = "echo x >> '" + calls.string() + "'; python3 '" + script + "' --step 30";
   o.stop_after = 0;
   o.resume = true;
-  const CodesignResult rest = run_codesign(one_link(), stand_in(), o);
+  const DesignRunResult rest = run_codesign(one_link(), stand_in(), o);
   REQUIRE(rest.history.size() == 4);
   for (size_t i = 0; i < 3; ++i) CHECK(rest.history[i].orientation == first.history[i].orientation);
   CHECK(read_file(calls) == "x\n");
@@ -164,10 +164,10 @@ TEST_CASE("codesign: BodyGen-MLP's policy chooses the design in a design stage a
   // is best at d = 2 rad; the start (5 rad) is the worst region.
   CodesignOptions o = options("bodygen_mlp", 30, "codesign_bodygen");
   o.action = joint_limit_scaling({-1.0, -1.0}, {1.0, 1.0});
-  const CodesignResult r = run_codesign(one_link(), stand_in(), o);
+  const DesignRunResult r = run_codesign(one_link(), stand_in(), o);
   REQUIRE(r.history.size() == 30);
   CHECK(r.history.back().control_steps == 30 * 512);
-  const CodesignRecord& best = r.history[static_cast<size_t>(r.best)];
+  const DesignRecord& best = r.history[static_cast<size_t>(r.best)];
   INFO("best design " << best.orientation[0] << " rad (gain " << gain(best.orientation[0]) << "), return " << best.score);
   CHECK(gain(r.history.back().orientation[0]) > gain(5.0) + 0.2);  // the policy moved the design toward strong ones
   // policy.json is the task controller (the point mass's 4 inputs, 2 actions),

@@ -47,7 +47,7 @@ DesignSearchOptions search(int workers, const std::string& dir) {
 
 TEST_CASE("design score purity: every recorded score equals a fresh simulation of its design, bit for bit") {
   const Project p = spin_project();
-  const DesignSearchResult r = run_design_search(p, open_loop_objective(p, test::shipped_scales()), search(1, "purity1"));
+  const DesignRunResult r = run_design_search(p, open_loop_objective(p, test::shipped_scales()), search(1, "purity1"));
   REQUIRE(r.history.size() == 7);
   for (const DesignRecord& rec : r.history) {
     INFO("evaluation " << rec.evaluation);
@@ -73,8 +73,8 @@ TEST_CASE("design score purity: one objective scores designs the same in any ord
 TEST_CASE("design score purity: one and two workers give identical histories on a real project") {
   const Project p = spin_project();
   const ObjectiveFactory objective = open_loop_objective(p, test::shipped_scales());
-  const DesignSearchResult one = run_design_search(p, objective, search(1, "purity_w1"));
-  const DesignSearchResult two = run_design_search(p, objective, search(2, "purity_w2"));
+  const DesignRunResult one = run_design_search(p, objective, search(1, "purity_w1"));
+  const DesignRunResult two = run_design_search(p, objective, search(2, "purity_w2"));
   REQUIRE(one.history.size() == two.history.size());
   for (size_t i = 0; i < one.history.size(); ++i) {
     CHECK(one.history[i].orientation == two.history[i].orientation);

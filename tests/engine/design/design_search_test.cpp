@@ -62,15 +62,15 @@ ObjectiveFactory bowl(bool diverge = false) {
   return [diverge] { return std::make_unique<Bowl>(diverge); };
 }
 
-double best_score(const DesignSearchResult& r) { return r.history[static_cast<size_t>(r.best)].score; }
+double best_score(const DesignRunResult& r) { return r.history[static_cast<size_t>(r.best)].score; }
 
 }  // namespace
 
 TEST_CASE("design search: the trust region finds the optimum and beats random search on the same budget") {
   const Project p = three_links();
   const DesignSearchOptions o = options("trust_region", 60, "ds_tr");
-  const DesignSearchResult tr = run_design_search(p, bowl(), o);
-  const DesignSearchResult rnd = run_design_search(p, bowl(), options("random", 60, "ds_random"));
+  const DesignRunResult tr = run_design_search(p, bowl(), o);
+  const DesignRunResult rnd = run_design_search(p, bowl(), options("random", 60, "ds_random"));
   REQUIRE(tr.history.size() == 60);
   CHECK(tr.finished);
   CHECK(tr.history[0].orientation == p.design.orientation);  // evaluation 0: the project's design
@@ -83,17 +83,17 @@ TEST_CASE("design search: the trust region finds the optimum and beats random se
   for (size_t i = 1; i < tr.history.size(); ++i) CHECK(tr.history[i].best_score >= tr.history[i - 1].best_score);
   CHECK(tr.history.back().control_steps == 60 * 20);
   const std::string csv = read_file(fs::path(o.out_dir) / "design_history.csv");
-  CHECK(csv.rfind("iteration,evaluation,restart,l0_deg,l1_deg,l2_deg,score,best_score,tr_side_deg", 0) == 0);
+  CHECK(csv.rfind("iteration,evaluation,restart,l0_deg,l1_deg,l2_deg,score,score_se,centre,centre_score,best_score,tr_side_deg,diverged,control_steps", 0) == 0);
 }
 
 TEST_CASE("design search: global BO and NLopt improve on the start design within the budget") {
   const Project p = three_links();
-  const DesignSearchResult bo = run_design_search(p, bowl(), options("bo", 30, "ds_bo"));
+  const DesignRunResult bo = run_design_search(p, bowl(), options("bo", 30, "ds_bo"));
   CHECK(best_score(bo) > 2.5);
   DesignSearchOptions o = options("nlopt", 40, "ds_nlopt");
   o.batch = 1;
   o.settings.nlopt_algorithm = "LN_COBYLA";
-  const DesignSearchResult nl = run_design_search(p, bowl(), o);
+  const DesignRunResult nl = run_design_search(p, bowl(), o);
   CHECK(nl.history.size() == 40);
   CHECK(best_score(nl) > 2.9);  // from the cut torus's middle, COBYLA converges
   o.settings.nlopt_algorithm = "LD_LBFGS";
@@ -104,7 +104,7 @@ TEST_CASE("design search: one and two workers give the same history") {
   const Project p = three_links();
   DesignSearchOptions one = options("trust_region", 24, "ds_w1"), two = options("trust_region", 24, "ds_w2");
   two.workers = 2;
-  const DesignSearchResult a = run_design_search(p, bowl(), one), b = run_design_search(p, bowl(), two);
+  const DesignRunResult a = run_design_search(p, bowl(), one), b = run_design_search(p, bowl(), two);
   REQUIRE(a.history.size() == b.history.size());
   for (size_t i = 0; i < a.history.size(); ++i) {
     CHECK(a.history[i].orientation == b.history[i].orientation);
@@ -119,14 +119,14 @@ TEST_CASE("design search: a stopped search resumes to the uninterrupted result")
     DesignSearchOptions whole = options(method, 25, std::string("ds_whole_") + method);
     DesignSearchOptions part = options(method, 25, std::string("ds_part_") + method);
     if (std::string(method) == "nlopt") whole.batch = part.batch = 1;
-    const DesignSearchResult full = run_design_search(p, bowl(), whole);
+    const DesignRunResult full = run_design_search(p, bowl(), whole);
     part.stop_after = 9;
-    const DesignSearchResult first = run_design_search(p, bowl(), part);
+    const DesignRunResult first = run_design_search(p, bowl(), part);
     CHECK_FALSE(first.finished);
     CHECK(first.history.size() == 9);
     part.stop_after = 0;
     part.resume = true;
-    const DesignSearchResult rest = run_design_search(p, bowl(), part);
+    const DesignRunResult rest = run_design_search(p, bowl(), part);
     CHECK(rest.finished);
     REQUIRE(rest.history.size() == full.history.size());
     for (size_t i = 0; i < full.history.size(); ++i) {
@@ -152,7 +152,7 @@ TEST_CASE("design search: frozen links keep their orientation") {
   Project p = three_links();
   p.design.orientation = {0.0, 1.0, 0.0};
   p.design.frozen = {false, true, false};
-  const DesignSearchResult r = run_design_search(p, bowl(), options("trust_region", 20, "ds_frozen"));
+  const DesignRunResult r = run_design_search(p, bowl(), options("trust_region", 20, "ds_frozen"));
   for (const DesignRecord& rec : r.history) CHECK(rec.orientation[1] == 1.0);
   p.design.frozen = {true, true, true};
   CHECK_THROWS_AS(run_design_search(p, bowl(), options("trust_region", 5, "ds_all_frozen")), UserError);
@@ -162,7 +162,7 @@ TEST_CASE("design search: a diverging design is recorded and the search goes on"
   Project p = three_links();
   p.design.orientation = {kPi, 0.0, 0.0};  // the start itself diverges
   const DesignSearchOptions o = options("trust_region", 30, "ds_diverge");
-  const DesignSearchResult r = run_design_search(p, bowl(true), o);
+  const DesignRunResult r = run_design_search(p, bowl(true), o);
   CHECK(r.history.size() == 30);
   CHECK(r.history[0].diverged);
   CHECK(std::isnan(r.history[0].score));

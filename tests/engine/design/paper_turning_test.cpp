@@ -24,7 +24,7 @@ TEST_CASE("paper Sec. 8.2 turning: optimized orientations turn the frozen-gait r
   o.workers = 2;
   o.seed = 1;
   o.out_dir = test::temp_dir("paper_turning").string();
-  const DesignSearchResult r = run_design_search(p, make, o);
+  const DesignRunResult r = run_design_search(p, make, o);
   const double start = r.history[0].score, best = r.history[static_cast<size_t>(r.best)].score;
   INFO("start -cos " << start << ", best -cos " << best);
   CHECK(start < -0.95);                       // rearward: heading within ~18 degrees of the start
