@@ -36,3 +36,13 @@ add_test(NAME "layers: no include points up the tree (engine below app and fabri
 add_test(NAME "run.py: the deployment runner byte-compiles (engine/deploy/run.py)"
          COMMAND Python3::Interpreter -c "import sys; compile(open(sys.argv[1]).read(), sys.argv[1], 'exec')"
                  ${PROJECT_SOURCE_DIR}/engine/deploy/run.py)
+
+# Seeded mutation fuzzing of every input kind (tests/fuzz_inputs.py): exit 0
+# or 2, never 1, a signal or a time-out, and every exit 2 names the file.
+# Thousands of cases: -DSQUAMA_FUZZ_CASES=10000, or run the script directly.
+set(SQUAMA_FUZZ_CASES 200 CACHE STRING "Cases of the fuzz test in the suite")
+add_test(NAME "fuzz: mutated projects, designs, policies, checkpoints and scale CSVs exit 0 or 2 with a located message"
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_inputs.py --squama $<TARGET_FILE:squama>
+                 --source ${PROJECT_SOURCE_DIR} --cases ${SQUAMA_FUZZ_CASES} --seed 1 --timeout 120)
+set_tests_properties("fuzz: mutated projects, designs, policies, checkpoints and scale CSVs exit 0 or 2 with a located message"
+                     PROPERTIES TIMEOUT 1800)

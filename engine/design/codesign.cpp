@@ -108,12 +108,10 @@ DesignRunResult run_codesign(const Project& p, const DesignEnvFactory& make_env,
   // design starts afresh every round: nothing to restore).
   if (o.resume && info.shared) {
     const std::string file = (dir / "checkpoint.json").string();
-    if (!loop.payload().is_object() || !loop.payload().contains("ppo"))
-      throw UserError(file + ": payload.ppo: missing (expected the controller squama codesign writes)");
     std::vector<EnvSlot> slots = make_env_slots(cfg.envs, cfg.seed, [&] { return task_env(d0); });
     std::vector<CurveRow> curves;
     double wall = 0.0;
-    restore_checkpoint(file, loop.payload()["ppo"], cfg, st, slots, curves, wall);
+    restore_checkpoint(JsonReader(file, loop.payload(), "payload")["ppo"], cfg, st, slots, curves, wall);
   }
 
   Rng rng(o.ppo.seed, 0x5EED);

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "engine/design/design_table.h"
-#include "engine/io/json_file.h"
+#include "engine/io/json_reader.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
@@ -39,66 +39,28 @@ nlohmann::json record_json(const DesignRecord& r) {
           {"wall_seconds", r.wall_seconds}};
 }
 
-// One record as record_json writes it; `at` names it in errors.
-DesignRecord record_from_json(const nlohmann::json& j, const std::string& at, size_t links, int index,
-                              const DesignRecord* previous) {
-  auto fail = [&](const std::string& field, const std::string& what) -> DesignRecord {
-    throw UserError(fmt::format("{}.{}: {} (expected what squama writes; delete the folder or run without --resume)",
-                                at, field, what));
-  };
-  if (!j.is_object()) return fail("", "expected an object");
-  auto get = [&](const char* key) -> const nlohmann::json& {
-    if (!j.contains(key)) fail(key, "missing");
-    return j[key];
-  };
-  auto integer = [&](const char* key) -> long long {
-    const nlohmann::json& v = get(key);
-    if (!v.is_number_integer()) fail(key, fmt::format("expected an integer, found {}", v.dump()));
-    return v.get<long long>();
-  };
-  auto real = [&](const char* key, bool nullable) -> double {
-    const nlohmann::json& v = get(key);
-    if (nullable && v.is_null()) return kNaN;
-    if (!v.is_number() || !std::isfinite(v.get<double>()))
-      fail(key, fmt::format("expected a {}, found {}", nullable ? "number or null" : "finite number", v.dump()));
-    return v.get<double>();
-  };
+// One record as record_json writes it; `previous` for the consistency checks.
+DesignRecord record_from_json(const JsonReader& j, size_t links, int index, const DesignRecord* previous) {
+  constexpr long long kMax = std::numeric_limits<long long>::max();
   DesignRecord r;
-  r.evaluation = static_cast<int>(integer("evaluation"));
-  r.round = static_cast<int>(integer("round"));
-  r.restart = static_cast<int>(integer("restart"));
-  if (r.evaluation != index) fail("evaluation", fmt::format("expected {}, found {}", index, r.evaluation));
-  if (!j.contains("orientation_rad") || !j["orientation_rad"].is_array() || j["orientation_rad"].size() != links)
-    fail("orientation_rad", fmt::format("expected {} numbers (one per link)", links));
-  const nlohmann::json& o = j["orientation_rad"];
-  for (const nlohmann::json& v : o) {
-    if (!v.is_number() || !std::isfinite(v.get<double>()))
-      fail("orientation_rad", fmt::format("expected finite numbers, found {}", v.dump()));
-    r.orientation.push_back(v.get<double>());
-  }
-  r.score = real("score", true);
+  r.evaluation = static_cast<int>(j["evaluation"].integer(index, index));
+  r.round = static_cast<int>(j["round"].integer(previous ? previous->round : 0, kMax));
+  r.restart = static_cast<int>(j["restart"].integer(0, std::numeric_limits<int>::max()));
+  r.orientation = j["orientation_rad"].numbers(links);
+  r.score = j["score"].number_or_null();
   r.diverged = !std::isfinite(r.score);
-  r.score_se = real("score_se", true);
-  const nlohmann::json& refreshed = get("refreshed");
-  if (!refreshed.is_array()) fail("refreshed", "expected [[evaluation, score], ...]");
-  for (const nlohmann::json& f : refreshed) {
-    if (!f.is_array() || f.size() != 2 || !f[0].is_number_integer() || !f[1].is_number() ||
-        !std::isfinite(f[1].get<double>()))
-      fail("refreshed", fmt::format("expected [evaluation, score] pairs, found {}", f.dump()));
-    const int e = f[0].get<int>();
-    if (e < 0 || e >= index) fail("refreshed", fmt::format("evaluation {} is not an earlier one", e));
-    r.refreshed.emplace_back(e, f[1].get<double>());
+  r.score_se = j["score_se"].number_or_null();
+  const JsonReader refreshed = j["refreshed"];
+  for (size_t k = 0; k < refreshed.size(); ++k) {
+    const JsonReader f = refreshed[k];
+    f.size(2);
+    r.refreshed.emplace_back(static_cast<int>(f[0].integer(0, index - 1)), f[1].number());
   }
-  r.eval = task_summary_from_record(get("eval"), at + ".eval");
-  r.region_length = real("region_length", true);
-  r.control_steps = integer("control_steps");
-  r.eval_control_steps = integer("eval_control_steps");
-  r.wall_seconds = real("wall_seconds", false);
-  if (r.control_steps < 0 || r.eval_control_steps < 0 || r.wall_seconds < 0)
-    fail("control_steps", "step counts and wall_seconds must not be negative");
-  if (previous && (r.control_steps < previous->control_steps || r.eval_control_steps < previous->eval_control_steps ||
-                   r.round < previous->round))
-    fail("control_steps", "rounds and step counts must not decrease from one record to the next");
+  r.eval = task_summary_from_record(j["eval"]);
+  r.region_length = j["region_length"].number_or_null();
+  r.control_steps = j["control_steps"].integer(previous ? previous->control_steps : 0, kMax);
+  r.eval_control_steps = j["eval_control_steps"].integer(previous ? previous->eval_control_steps : 0, kMax);
+  r.wall_seconds = j["wall_seconds"].non_negative();
   return r;
 }
 
@@ -115,8 +77,9 @@ void DesignLoop::load() {
   const fs::path ckpt = fs::path(settings_.out_dir) / "checkpoint.json";
   const std::string file = ckpt.string();
   if (!fs::exists(ckpt)) throw UserError(file + ": no checkpoint to resume (run without --resume first)");
-  const nlohmann::json j = parse_json_text(file, read_file(ckpt));
-  if (!j.is_object()) throw UserError(file + ": expected a JSON object (a squama checkpoint)");
+  const nlohmann::json j = read_json_file(file);
+  const JsonReader in(file, j);
+  if (!j.is_object()) in.fail("a JSON object (a squama checkpoint)");
   auto expect = [&](const std::string& key, const nlohmann::json& want) {
     if (!j.contains(key) || j[key] != want)
       throw UserError(fmt::format("{}: {}: the checkpoint has {}, this run {} (resume with the same options)", file,
@@ -124,11 +87,13 @@ void DesignLoop::load() {
   };
   expect("format", settings_.format);
   for (auto it = settings_.identity.begin(); it != settings_.identity.end(); ++it) expect(it.key(), it.value());
-  if (!j.contains("records") || !j["records"].is_array())
-    throw UserError(file + ": records: expected an array of evaluations (what squama writes)");
-  for (size_t k = 0; k < j["records"].size(); ++k)
-    cached_.push_back(record_from_json(j["records"][k], fmt::format("{}: records[{}]", file, k), p_.links.size(),
-                                       static_cast<int>(k), cached_.empty() ? nullptr : &cached_.back()));
+  const JsonReader records = in["records"];
+  const size_t n = records.size();
+  if (n > static_cast<size_t>(settings_.evaluations))
+    records.fail(fmt::format("at most {} records (this run's budget)", settings_.evaluations));
+  for (size_t k = 0; k < n; ++k)
+    cached_.push_back(record_from_json(records[k], p_.links.size(), static_cast<int>(k),
+                                       cached_.empty() ? nullptr : &cached_.back()));
   payload_ = j.value("payload", nlohmann::json(nullptr));
 }
 

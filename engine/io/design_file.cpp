@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/io/did_you_mean.h"
-#include "engine/io/json_file.h"
+#include "engine/io/json_reader.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
@@ -16,24 +16,17 @@ namespace squama {
 namespace {
 
 // One finite number per link under `key`, converted by `to_rad`.
-std::vector<double> read_angles(const std::string& file, const nlohmann::json& doc, const std::string& key,
-                                const Project& project, double to_rad) {
-  const nlohmann::json& arr = doc[key];
-  const char* unit = to_rad == 1.0 ? "radians" : "degrees";
-  if (!arr.is_array()) throw_user_error(file, 0, key, fmt::format("must be an array of numbers ({})", unit));
+std::vector<double> read_angles(const JsonReader& doc, const std::string& key, const Project& project, double to_rad) {
+  const JsonReader arr = doc[key];
   std::vector<std::string> names;
   for (const Link& l : project.links) names.push_back(l.name);
-  if (arr.size() != project.links.size())
-    throw_user_error(file, 0, key,
-                     fmt::format("has {} values but project '{}' has {} links ({}); give one "
-                                 "orientation per link, in link order",
-                                 arr.size(), project.name, project.links.size(), quoted_list(names)));
+  if (!arr.raw().is_array() || arr.raw().size() != project.links.size())
+    arr.fail(fmt::format("an array of {} numbers ({}), one per link of project '{}' ({}), in link order",
+                         project.links.size(), to_rad == 1.0 ? "radians" : "degrees", project.name,
+                         quoted_list(names)));
   std::vector<double> out;
-  for (size_t i = 0; i < arr.size(); ++i) {
-    std::string field = fmt::format("{}[{}] (link '{}')", key, i, names[i]);
-    if (!arr[i].is_number()) throw_user_error(file, 0, field, fmt::format("must be a number (got {})", arr[i].dump()));
-    double v = arr[i].get<double>();
-    if (!std::isfinite(v) || std::abs(v) > 1e6) throw_user_error(file, 0, field, "must be finite, within +-1e6");
+  for (size_t i = 0; i < names.size(); ++i) {
+    const double v = arr[i].number(-1e6, 1e6);
     out.push_back(to_rad == 1.0 ? wrap_two_pi(v) : wrap_two_pi(deg_to_rad(v)));
   }
   return out;
@@ -42,17 +35,17 @@ std::vector<double> read_angles(const std::string& file, const nlohmann::json& d
 }  // namespace
 
 std::vector<double> read_design_file(const std::string& file, const Project& project) {
-  const std::string text = read_file(file);
-  nlohmann::json doc = parse_json_text(file, text);
+  const nlohmann::json j = read_json_file(file);
+  const JsonReader doc(file, j);
   const std::string key = "orientation_deg";
-  if (!doc.is_object() || !doc.contains(key))
+  if (!doc.has(key))
     throw_user_error(file, 0, key,
                      "missing; a design file is {\"orientation_deg\": [...]} with one angle per link");
-  std::vector<double> out = read_angles(file, doc, key, project, kPi / 180.0);
-  if (doc.contains("orientation_rad")) {
+  std::vector<double> out = read_angles(doc, key, project, kPi / 180.0);
+  if (doc.has("orientation_rad")) {
     // The exact radians a search evaluated (degrees do not round-trip bit for
     // bit); they must describe the same design as the degrees.
-    const std::vector<double> exact = read_angles(file, doc, "orientation_rad", project, 1.0);
+    const std::vector<double> exact = read_angles(doc, "orientation_rad", project, 1.0);
     for (size_t i = 0; i < out.size(); ++i)
       if (std::abs(wrap_pi(exact[i] - out[i])) > deg_to_rad(1e-6))
         throw_user_error(file, 0, fmt::format("orientation_rad[{}]", i),

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
+#include "engine/io/json_reader.h"
 #include "engine/util/user_error.h"
 
 namespace squama {
@@ -17,32 +19,32 @@ json vec(const Eigen::VectorXd& v) {
 }
 
 // A numeric vector of the expected size; finite values (non-negative with `non_negative`).
-void read_vec(const std::string& file, const json& j, const std::string& field,
-              Eigen::VectorXd& v, bool non_negative = false) {
-  if (!j.is_array()) throw_user_error(file, 0, field, fmt::format("must be an array of {} numbers", v.size()));
-  if (j.size() != size_t(v.size()))
-    throw_user_error(file, 0, field, fmt::format("has {} values, expected {}", j.size(), v.size()));
-  for (size_t i = 0; i < j.size(); ++i) {
-    if (!j[i].is_number())
-      throw_user_error(file, 0, fmt::format("{}[{}]", field, i), fmt::format("must be a number (found {})", j[i].dump()));
-    const double x = j[i].get<double>();
-    if (!std::isfinite(x) || (non_negative && x < 0))
-      throw_user_error(file, 0, fmt::format("{}[{}]", field, i),
-                       fmt::format("must be a finite number{} (found {})", non_negative ? " >= 0" : "", x));
-    v[static_cast<Eigen::Index>(i)] = x;
+void read_vec(const JsonReader& j, Eigen::VectorXd& v, bool non_negative = false) {
+  const size_t n = j.size(static_cast<size_t>(v.size()));
+  for (size_t i = 0; i < n; ++i)
+    v[static_cast<Eigen::Index>(i)] = non_negative ? j[i].non_negative() : j[i].number();
+}
+
+Rng::State read_rng(const JsonReader& j) {
+  j.size(4);
+  Rng::State s{};
+  for (size_t i = 0; i < 4; ++i) {
+    if (!j[i].raw().is_number_unsigned()) j[i].fail("an unsigned 64-bit integer (a random stream's state)");
+    s[i] = j[i].raw().get<std::uint64_t>();
   }
+  if (s == Rng::State{}) j.error("a random stream's state must not be all zeros");
+  return s;
 }
 
 json rms_json(const RunningMeanStd& s) {
   return {{"mean", vec(s.mean)}, {"var", vec(s.var)}, {"count", s.count}};
 }
 
-void read_rms(const std::string& file, const json& j, const std::string& field, RunningMeanStd& s) {
-  read_vec(file, j.at("mean"), field + ".mean", s.mean);
-  read_vec(file, j.at("var"), field + ".var", s.var, /*non_negative=*/true);
-  s.count = j.at("count").get<double>();
-  if (!(s.count > 0) || !std::isfinite(s.count))
-    throw_user_error(file, 0, field + ".count", fmt::format("must be a finite count > 0 (found {})", s.count));
+void read_rms(const JsonReader& j, RunningMeanStd& s) {
+  read_vec(j["mean"], s.mean);
+  read_vec(j["var"], s.var, /*non_negative=*/true);
+  s.count = j["count"].number();
+  if (!(s.count > 0)) j["count"].fail("a finite count > 0");
 }
 
 json config_json(const PpoConfig& c) {
@@ -95,67 +97,60 @@ json checkpoint_json(const PpoConfig& cfg, const PpoState& s, const std::vector<
           {"curves", rows}};
 }
 
-void restore_checkpoint(const std::string& file, const json& doc, const PpoConfig& cfg, PpoState& s,
-                        std::vector<EnvSlot>& slots, std::vector<CurveRow>& curves,
-                        double& wall_seconds) {
-  try {
-    if (doc.value("format", "") != "squama-checkpoint-2")
-      throw_user_error(file, 0, "format", "must be \"squama-checkpoint-2\" (written by this squama version)");
-    const json want = config_json(cfg);
-    for (auto it = want.begin(); it != want.end(); ++it)
-      if (doc.at("config").at(it.key()) != it.value())
-        throw_user_error(
-            file, 0, "config." + it.key(),
-            fmt::format(
-                "the checkpoint was made with {}, this run asks for {} (resume with the same "
-                "options, or use a new --out)",
-                doc["config"][it.key()].dump(), it.value().dump()));
-    s.iteration = doc.at("iteration").get<int>();
-    s.control_steps = doc.at("control_steps").get<long long>();
-    wall_seconds = doc.at("wall_seconds").get<double>();
-    // Consistency: every completed iteration is one batch of control steps, no
-    // more than the run's budget; Adam takes epochs x minibatches steps an iteration.
-    if (s.iteration < 0 || s.iteration > cfg.iterations())
-      throw_user_error(file, 0, "iteration", fmt::format("must be within 0 .. {} (found {})", cfg.iterations(), s.iteration));
-    if (s.control_steps != static_cast<long long>(s.iteration) * cfg.batch())
-      throw_user_error(file, 0, "control_steps",
-                       fmt::format("must be iteration x {} = {} (found {})", cfg.batch(),
-                                   static_cast<long long>(s.iteration) * cfg.batch(), s.control_steps));
-    if (!(wall_seconds >= 0) || !std::isfinite(wall_seconds))
-      throw_user_error(file, 0, "wall_seconds", "must be a finite number >= 0");
-    read_vec(file, doc.at("params"), "params", s.ac.params);
-    read_vec(file, doc.at("adam").at("m"), "adam.m", s.adam.m);
-    read_vec(file, doc.at("adam").at("v"), "adam.v", s.adam.v, /*non_negative=*/true);
-    s.adam.t = doc["adam"].at("t").get<long>();
-    if (s.adam.t < 0 || s.adam.t != static_cast<long>(s.iteration) * cfg.epochs * cfg.minibatches)
-      throw_user_error(file, 0, "adam.t",
-                       fmt::format("must be iteration x epochs x minibatches = {} (found {})",
-                                   static_cast<long>(s.iteration) * cfg.epochs * cfg.minibatches, s.adam.t));
-    read_rms(file, doc.at("obs_rms"), "obs_rms", s.obs_norm.stats);
-    s.obs_norm.pin_fixed();
-    read_rms(file, doc.at("return_rms"), "return_rms", s.rewards.stats);
-    s.shuffle_rng.set_state(doc.at("rng").at("shuffle").get<Rng::State>());
-    const json& envs = doc["rng"].at("envs");
-    if (envs.size() != slots.size())
-      throw_user_error(file, 0, "rng.envs", "one entry per environment");
-    for (size_t e = 0; e < slots.size(); ++e) {
-      slots[e].task_rng.set_state(envs[e].at("task").get<Rng::State>());
-      slots[e].noise_rng.set_state(envs[e].at("noise").get<Rng::State>());
-    }
-    curves.clear();
-    const std::vector<std::string> names = doc.at("curve_metrics").get<std::vector<std::string>>();
-    for (const json& r : doc.at("curves")) {
-      CurveRow c{r.at(0).get<int>(), r.at(1).get<long long>(), r.at(2).get<double>(), {}, r.at(4).get<int>(),
-                 r.at(5).get<double>()};
-      const std::vector<double> values = r.at(3).get<std::vector<double>>();
-      if (values.size() != names.size())
-        throw_user_error(file, 0, "curves", fmt::format("row {}: {} metric values for {} names (curve_metrics)",
-                                                        curves.size(), values.size(), names.size()));
-      for (size_t i = 0; i < names.size(); ++i) c.metrics.push_back({names[i], values[i]});
-      curves.push_back(std::move(c));
-    }
-  } catch (const json::exception& e) {
-    throw_user_error(file, 0, "checkpoint", e.what());
+void restore_checkpoint(const JsonReader& doc, const PpoConfig& cfg, PpoState& s, std::vector<EnvSlot>& slots,
+                        std::vector<CurveRow>& curves, double& wall_seconds) {
+  const std::string& file = doc.file();
+  if (!doc.has("format") || doc["format"].raw() != "squama-checkpoint-2")
+    doc.error("format: expected \"squama-checkpoint-2\" (a training checkpoint written by this squama version)");
+  const json want = config_json(cfg);
+  const JsonReader config = doc["config"];
+  for (auto it = want.begin(); it != want.end(); ++it)
+    if (config[it.key()].raw() != it.value())
+      throw_user_error(file, 0, config[it.key()].path(),
+                       fmt::format("the checkpoint was made with {}, this run asks for {} (resume with the same "
+                                   "options, or use a new --out)",
+                                   config[it.key()].raw().dump(), it.value().dump()));
+  s.iteration = static_cast<int>(doc["iteration"].integer(0, cfg.iterations()));
+  const long long steps = static_cast<long long>(s.iteration) * cfg.batch();
+  s.control_steps = doc["control_steps"].integer(0, std::numeric_limits<long long>::max());
+  // Consistency: every completed iteration is one batch of control steps, no
+  // more than the run's budget; Adam takes epochs x minibatches steps an iteration.
+  if (s.control_steps != steps)
+    doc["control_steps"].fail(fmt::format("iteration x {} = {}", cfg.batch(), steps));
+  wall_seconds = doc["wall_seconds"].non_negative();
+  read_vec(doc["params"], s.ac.params);
+  read_vec(doc["adam"]["m"], s.adam.m);
+  read_vec(doc["adam"]["v"], s.adam.v, /*non_negative=*/true);
+  const long adam_t = static_cast<long>(s.iteration) * cfg.epochs * cfg.minibatches;
+  s.adam.t = static_cast<long>(doc["adam"]["t"].integer(adam_t, adam_t));
+  read_rms(doc["obs_rms"], s.obs_norm.stats);
+  s.obs_norm.pin_fixed();
+  read_rms(doc["return_rms"], s.rewards.stats);
+  s.shuffle_rng.set_state(read_rng(doc["rng"]["shuffle"]));
+  const JsonReader envs = doc["rng"]["envs"];
+  envs.size(slots.size());
+  for (size_t e = 0; e < slots.size(); ++e) {
+    slots[e].task_rng.set_state(read_rng(envs[e]["task"]));
+    slots[e].noise_rng.set_state(read_rng(envs[e]["noise"]));
+  }
+  curves.clear();
+  const JsonReader names_in = doc["curve_metrics"];
+  std::vector<std::string> names;
+  for (size_t i = 0; i < names_in.size(); ++i) names.push_back(names_in[i].string());
+  const JsonReader rows = doc["curves"];
+  if (rows.size() > static_cast<size_t>(s.iteration)) rows.fail(fmt::format("at most {} rows (one per iteration)", s.iteration));
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const JsonReader r = rows[k];
+    r.size(6);
+    CurveRow c;
+    c.iteration = static_cast<int>(r[0].integer(0, s.iteration));
+    c.control_steps = r[1].integer(0, s.control_steps);
+    c.mean_return = r[2].number();
+    const std::vector<double> values = r[3].numbers(names.size());
+    for (size_t i = 0; i < names.size(); ++i) c.metrics.push_back({names[i], values[i]});
+    c.episodes = static_cast<int>(r[4].integer(0, std::numeric_limits<int>::max()));
+    c.wall_seconds = r[5].non_negative();
+    curves.push_back(std::move(c));
   }
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/json_reader.h"
 #include "engine/learn/ppo_update.h"
 
 namespace squama {
@@ -35,8 +36,7 @@ nlohmann::json checkpoint_json(const PpoConfig& cfg, const PpoState& state,
 // Restores into state/slots/curves (shaped for the same problem). Throws
 // UserError naming `file` and the field when the checkpoint belongs to a
 // different configuration (seed, environments, steps, network sizes).
-void restore_checkpoint(const std::string& file, const nlohmann::json& doc, const PpoConfig& cfg,
-                        PpoState& state, std::vector<EnvSlot>& slots, std::vector<CurveRow>& curves,
-                        double& wall_seconds);
+void restore_checkpoint(const JsonReader& doc, const PpoConfig& cfg, PpoState& state, std::vector<EnvSlot>& slots,
+                        std::vector<CurveRow>& curves, double& wall_seconds);
 
 }  // namespace squama

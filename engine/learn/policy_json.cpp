@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 #include "engine/io/json_file.h"
+#include "engine/io/json_reader.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
 
@@ -32,50 +34,35 @@ json layers_json(const MlpLayout& m, const double* p) {
   return layers;
 }
 
-std::vector<int> layer_sizes(const std::string& file, const json& layers,
-                             const std::string& where) {
-  if (!layers.is_array() || layers.empty())
-    throw_user_error(file, 0, where, "must be a non-empty array");
+// The layer sizes [inputs, hidden..., outputs] of `layers`, checked: every
+// row as long as the first (a short or empty row would be read past its end),
+// finite entries, one bias per row, sizes that chain, tanh then linear.
+std::vector<int> layer_sizes(const JsonReader& layers) {
+  const size_t n = layers.size();
+  if (n == 0) layers.fail("a non-empty array of layers");
   std::vector<int> sizes;
-  for (size_t l = 0; l < layers.size(); ++l) {
-    const json& w = layers[l].at("weights");
-    if (!w.is_array() || w.empty() || !w[0].is_array() || w[0].empty() || w.size() > 65536 || w[0].size() > 65536)
-      throw_user_error(file, 0, fmt::format("{}[{}].weights", where, l),
-                       "must be a non-empty array of non-empty rows (at most 65536 x 65536)");
-    // Every row as long as the first, every entry a finite number (a short
-    // or empty row would be read past its end).
-    for (size_t o = 0; o < w.size(); ++o) {
-      const std::string at = fmt::format("{}[{}].weights[{}]", where, l, o);
-      if (!w[o].is_array() || w[o].size() != w[0].size())
-        throw_user_error(file, 0, at, fmt::format("must be an array of {} numbers, like row 0", w[0].size()));
-      for (const json& v : w[o])
-        if (!v.is_number() || !std::isfinite(v.get<double>()))
-          throw_user_error(file, 0, at, fmt::format("must hold finite numbers (found {})", v.dump()));
-    }
-    const json& b = layers[l].at("bias");
-    if (!b.is_array() || b.size() != w.size())
-      throw_user_error(file, 0, fmt::format("{}[{}].bias", where, l),
-                       fmt::format("must be an array of {} numbers (one per row)", w.size()));
-    for (const json& v : b)
-      if (!v.is_number() || !std::isfinite(v.get<double>()))
-        throw_user_error(file, 0, fmt::format("{}[{}].bias", where, l),
-                         fmt::format("must hold finite numbers (found {})", v.dump()));
+  for (size_t l = 0; l < n; ++l) {
+    const JsonReader w = layers[l]["weights"];
+    const size_t rows = w.size();
+    if (rows == 0 || rows > 65536) w.fail("1 to 65536 rows");
+    const size_t cols = w[0].size();
+    if (cols == 0 || cols > 65536) w[0].fail("1 to 65536 numbers");
+    for (size_t o = 0; o < rows; ++o) w[o].numbers(cols);
+    layers[l]["bias"].numbers(rows);
     if (l == 0)
-      sizes.push_back(int(w[0].size()));
-    else if (int(w[0].size()) != sizes.back())
-      throw_user_error(file, 0, fmt::format("{}[{}].weights", where, l),
-                       fmt::format("rows have {} inputs, the previous layer has {} outputs",
-                                   w[0].size(), sizes.back()));
-    const bool last = l + 1 == layers.size();
-    if (layers[l].value("activation", "") != (last ? "linear" : "tanh"))
-      throw_user_error(
-          file, 0, fmt::format("{}[{}].activation", where, l),
-          last ? "squama policies end with a linear layer" : "hidden layers must be tanh");
-    sizes.push_back(int(w.size()));
+      sizes.push_back(static_cast<int>(cols));
+    else if (static_cast<int>(cols) != sizes.back())
+      w.error(fmt::format("rows have {} inputs, the previous layer has {} outputs", cols, sizes.back()));
+    const bool last = l + 1 == n;
+    const JsonReader activation = layers[l]["activation"];
+    if (activation.string() != (last ? "linear" : "tanh"))
+      activation.fail(last ? "\"linear\" (squama policies end with a linear layer)" : "\"tanh\" (hidden layers)");
+    sizes.push_back(static_cast<int>(rows));
   }
   return sizes;
 }
 
+// After layer_sizes() checked them.
 void read_layers(const json& layers, const MlpLayout& m, double* p) {
   for (int l = 0; l < m.layers(); ++l) {
     Eigen::Map<Eigen::MatrixXd> w(p + m.w_off[l], m.sizes[l + 1], m.sizes[l]);
@@ -114,70 +101,46 @@ json policy_json(const ActorCritic& ac, const ObsNormalizer& n, const ActionScal
 }
 
 Policy read_policy_json(const std::string& file, const json& doc) {
-  try {
-    if (doc.value("format", "") != "squama-policy-1")
-      throw_user_error(file, 0, "format", "must be \"squama-policy-1\"");
-    std::vector<int> sizes = layer_sizes(file, doc.at("layers"), "layers");
-    std::vector<int> hidden(sizes.begin() + 1, sizes.end() - 1);
-    Policy out;
-    out.ac = make_actor_critic(sizes.front(), sizes.back(), hidden);
-    read_layers(doc["layers"], out.ac.actor, out.ac.params.data());
-    if (doc.contains("log_std"))
-      for (int j = 0; j < out.ac.actions(); ++j)
-        out.ac.params[out.ac.log_std_off + j] = doc["log_std"].at(j).get<double>();
-    if (doc.contains("critic")) {
-      std::vector<int> cs = layer_sizes(file, doc["critic"].at("layers"), "critic.layers");
-      if (cs != std::vector<int>(out.ac.critic.sizes))
-        throw_user_error(file, 0, "critic.layers",
-                         "must mirror the actor's hidden sizes with one output");
-      read_layers(doc["critic"]["layers"], out.ac.critic, out.ac.params.data());
-    }
-    const json& obs = doc.at("observation");
-    const int no = out.ac.observations();
-    out.obs_norm.stats = RunningMeanStd(no);
-    if (int(obs.at("mean").size()) != no || int(obs.at("var").size()) != no)
-      throw_user_error(file, 0, "observation", fmt::format("mean and var need {} values", no));
-    for (int i = 0; i < no; ++i) {
-      out.obs_norm.stats.mean[i] = obs["mean"][i].get<double>();
-      out.obs_norm.stats.var[i] = obs["var"][i].get<double>();
-      if (!std::isfinite(out.obs_norm.stats.mean[i]))
-        throw_user_error(file, 0, fmt::format("observation.mean[{}]", i), "must be finite");
-      if (!(out.obs_norm.stats.var[i] >= 0.0) || !std::isfinite(out.obs_norm.stats.var[i]))
-        throw_user_error(file, 0, fmt::format("observation.var[{}]", i),
-                         fmt::format("must be a finite variance >= 0 (got {})", out.obs_norm.stats.var[i]));
-    }
-    out.obs_norm.stats.count = obs.value("count", 1.0);
-    out.obs_norm.clip = obs.at("clip").get<double>();
-    out.obs_norm.epsilon = obs.value("epsilon", 1e-8);
-    if (!(out.obs_norm.clip > 0) || !std::isfinite(out.obs_norm.clip))
-      throw_user_error(file, 0, "observation.clip", "must be a finite number > 0");
-    if (!(out.obs_norm.epsilon >= 0) || !std::isfinite(out.obs_norm.epsilon))
-      throw_user_error(file, 0, "observation.epsilon", "must be a finite number >= 0");
-    if (obs.contains("fixed")) {
-      const json& f = obs["fixed"];
-      if (!f.is_array() || int(f.size()) != no)
-        throw_user_error(file, 0, "observation.fixed", fmt::format("must be an array of {} values 0 or 1", no));
-      out.obs_norm.fixed.assign(static_cast<size_t>(no), 0);
-      for (int i = 0; i < no; ++i) {
-        if (!f[i].is_number_integer() || (f[i].get<int>() != 0 && f[i].get<int>() != 1))
-          throw_user_error(file, 0, fmt::format("observation.fixed[{}]", i), "must be 0 or 1");
-        out.obs_norm.fixed[static_cast<size_t>(i)] = static_cast<unsigned char>(f[i].get<int>());
-      }
-    }
-    out.action.scale = doc.at("action").at("scale").get<std::vector<double>>();
-    out.action.offset = doc.at("action").at("offset").get<std::vector<double>>();
-    if (int(out.action.scale.size()) != out.ac.actions() ||
-        int(out.action.offset.size()) != out.ac.actions())
-      throw_user_error(file, 0, "action",
-                       fmt::format("scale and offset need {} values", out.ac.actions()));
-    for (int j = 0; j < out.ac.actions(); ++j)
-      if (!std::isfinite(out.action.scale[j]) || !std::isfinite(out.action.offset[j]) ||
-          !std::isfinite(out.ac.params[out.ac.log_std_off + j]))
-        throw_user_error(file, 0, "action", "scale, offset and log_std must be finite");
-    return out;
-  } catch (const json::exception& e) {
-    throw_user_error(file, 0, "policy", e.what());
+  const JsonReader in(file, doc);
+  if (!in.has("format") || in["format"].raw() != "squama-policy-1") in.error("format: expected \"squama-policy-1\"");
+  std::vector<int> sizes = layer_sizes(in["layers"]);
+  std::vector<int> hidden(sizes.begin() + 1, sizes.end() - 1);
+  Policy out;
+  out.ac = make_actor_critic(sizes.front(), sizes.back(), hidden);
+  read_layers(doc["layers"], out.ac.actor, out.ac.params.data());
+  const int na = out.ac.actions();
+  if (in.has("log_std")) {
+    const std::vector<double> log_std = in["log_std"].numbers(static_cast<size_t>(na), -20.0, 20.0);
+    for (int j = 0; j < na; ++j) out.ac.params[out.ac.log_std_off + j] = log_std[static_cast<size_t>(j)];
   }
+  if (in.has("critic")) {
+    const JsonReader critic = in["critic"]["layers"];
+    if (layer_sizes(critic) != std::vector<int>(out.ac.critic.sizes))
+      critic.error("must mirror the actor's hidden sizes with one output");
+    read_layers(doc["critic"]["layers"], out.ac.critic, out.ac.params.data());
+  }
+  const JsonReader obs = in["observation"];
+  const size_t no = static_cast<size_t>(out.ac.observations());
+  out.obs_norm.stats = RunningMeanStd(static_cast<int>(no));
+  const std::vector<double> mean = obs["mean"].numbers(no);
+  const std::vector<double> var = obs["var"].non_negatives(no);
+  for (size_t i = 0; i < no; ++i) {
+    out.obs_norm.stats.mean[static_cast<Eigen::Index>(i)] = mean[i];
+    out.obs_norm.stats.var[static_cast<Eigen::Index>(i)] = var[i];
+  }
+  out.obs_norm.stats.count = obs.has("count") ? obs["count"].non_negative() : 1.0;
+  out.obs_norm.clip = obs["clip"].number(1e-12, std::numeric_limits<double>::max());
+  out.obs_norm.epsilon = obs.has("epsilon") ? obs["epsilon"].non_negative() : 1e-8;
+  if (obs.has("fixed")) {
+    const JsonReader f = obs["fixed"];
+    f.size(no);
+    out.obs_norm.fixed.assign(no, 0);
+    for (size_t i = 0; i < no; ++i) out.obs_norm.fixed[i] = static_cast<unsigned char>(f[i].integer(0, 1));
+  }
+  const JsonReader action = in["action"];
+  out.action.scale = action["scale"].numbers(static_cast<size_t>(na));
+  out.action.offset = action["offset"].numbers(static_cast<size_t>(na));
+  return out;
 }
 
 Policy load_policy(const std::string& file) {

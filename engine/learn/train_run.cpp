@@ -24,8 +24,8 @@ TrainRunResult train_run(const PpoConfig& cfg,
   const fs::path ckpt = dir / "checkpoint.json";
   if (opt.resume && fs::exists(ckpt)) {
     const std::string file = ckpt.string();
-    restore_checkpoint(file, parse_json_text(file, read_file(ckpt)), cfg, st, slots, out.curves,
-                       wall);
+    const nlohmann::json doc = read_json_file(file);
+    restore_checkpoint(JsonReader(file, doc), cfg, st, slots, out.curves, wall);
   }
   auto write_policy = [&] {
     write_file_atomic(

@@ -4,7 +4,6 @@
 
 #include <stdexcept>
 
-#include "engine/util/user_error.h"
 
 namespace squama {
 
@@ -32,22 +31,17 @@ nlohmann::json task_summary_record(const TaskSummary& s) {
           {"metrics", metrics}};
 }
 
-TaskSummary task_summary_from_record(const nlohmann::json& j, const std::string& where) {
+TaskSummary task_summary_from_record(const JsonReader& j) {
   TaskSummary s;
-  try {
-    s.episodes = j.at("episodes").get<int>();
-    s.diverged = j.at("diverged_episodes").get<int>();
-    s.mean_return = j.at("mean_return").get<double>();
-    for (const nlohmann::json& m : j.at("metrics")) {
-      if (!m.is_array() || m.size() != 2) throw UserError(where + ".metrics: expected [name, value] pairs");
-      s.metrics.push_back({m.at(0).get<std::string>(), m.at(1).get<double>()});
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw UserError(fmt::format("{}: {} (expected episodes, diverged_episodes, mean_return and metrics)", where,
-                                e.what()));
+  s.episodes = static_cast<int>(j["episodes"].integer(0, 1'000'000'000));
+  s.diverged = static_cast<int>(j["diverged_episodes"].integer(0, s.episodes));
+  s.mean_return = j["mean_return"].number();
+  const JsonReader metrics = j["metrics"];
+  for (size_t i = 0; i < metrics.size(); ++i) {
+    const JsonReader m = metrics[i];
+    m.size(2);
+    s.metrics.push_back({m[0].string(), m[1].number()});
   }
-  if (s.episodes < 0 || s.diverged < 0 || s.diverged > s.episodes)
-    throw UserError(fmt::format("{}: episodes {} and diverged_episodes {} do not fit", where, s.episodes, s.diverged));
   return s;
 }
 

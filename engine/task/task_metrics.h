@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/io/json_reader.h"
+
 namespace squama {
 
 struct EpisodeMetrics {
@@ -39,9 +41,9 @@ struct TaskSummary {
 // (eval.json, best_design.json).
 nlohmann::json task_summary_json(const TaskSummary& s);
 // The same with the metrics as an ordered list ([[name, value], ...]) for
-// checkpoints, and its reader; `where` names the field in errors.
+// checkpoints, and its reader.
 nlohmann::json task_summary_record(const TaskSummary& s);
-TaskSummary task_summary_from_record(const nlohmann::json& j, const std::string& where);
+TaskSummary task_summary_from_record(const JsonReader& j);
 // "success_rate 0.903, speed_m_s 0.104" for progress lines: the first
 // `headline` metrics (and the diverged episodes, if any); summary_text puts
 // "return 8.1, " before it.

@@ -153,9 +153,9 @@ TEST_CASE("design cli: a tampered checkpoint is a located user error, never an i
   for (const Case& c : {Case{"string score", [](nlohmann::json& j) { j["records"][1]["score"] = "high"; },
                              "records[1].score: expected a number or null"},
                         Case{"missing orientation", [](nlohmann::json& j) { j["records"][0].erase("orientation_rad"); },
-                             "records[0].orientation_rad: expected 3 numbers"},
+                             "records[0].orientation_rad: missing"},
                         Case{"short orientation", [](nlohmann::json& j) { j["records"][2]["orientation_rad"] = {1.0}; },
-                             "records[2].orientation_rad: expected 3 numbers"},
+                             "records[2].orientation_rad: expected an array of 3, found an array of 1"},
                         Case{"records not an array", [](nlohmann::json& j) { j["records"] = 7; },
                              "records: expected an array"}}) {
     INFO(c.what);

@@ -31,12 +31,12 @@ TEST_CASE("hardening: a malformed policy is a located error in eval, never a cra
   };
   for (const Case& c :
        {Case{"an empty weight row", [](nlohmann::json& j) { j["layers"][0]["weights"][3] = nlohmann::json::array(); },
-             "layers[0].weights[3]: must be an array of 12 numbers"},
+             "layers[0].weights[3]: expected an array of 12"},
         Case{"a row one value short", [](nlohmann::json& j) { j["layers"][1]["weights"][1].erase(0); },
-             "layers[1].weights[1]: must be an array of 64 numbers"},
+             "layers[1].weights[1]: expected an array of 64"},
         Case{"a short bias", [](nlohmann::json& j) { j["layers"][2]["bias"].erase(0); }, "layers[2].bias"},
         Case{"a negative variance", [](nlohmann::json& j) { j["observation"]["var"][7] = -1.0; },
-             "observation.var[7]: must be a finite variance >= 0"},
+             "observation.var[7]: expected a finite number >= 0"},
         Case{"a zero clip", [](nlohmann::json& j) { j["observation"]["clip"] = 0.0; }, "observation.clip"}}) {
     INFO(c.what);
     nlohmann::json j = good;

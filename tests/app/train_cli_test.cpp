@@ -110,12 +110,12 @@ TEST_CASE("train cli: a tampered checkpoint is refused naming the field, and not
     std::function<void(nlohmann::json&)> tamper;
     const char* message;
   };
-  for (const Case& c : {Case{"negative Adam step", [](nlohmann::json& j) { j["adam"]["t"] = -5; }, "adam.t: must be"},
+  for (const Case& c : {Case{"negative Adam step", [](nlohmann::json& j) { j["adam"]["t"] = -5; }, "adam.t: expected an integer within"},
                         Case{"negative Adam variance", [](nlohmann::json& j) { j["adam"]["v"][3] = -1.0; },
-                             "adam.v[3]: must be a finite number >= 0"},
-                        Case{"iteration -1", [](nlohmann::json& j) { j["iteration"] = -1; }, "iteration: must be within"},
+                             "adam.v[3]: expected a finite number >= 0"},
+                        Case{"iteration -1", [](nlohmann::json& j) { j["iteration"] = -1; }, "iteration: expected an integer within [0, 3]"},
                         Case{"control steps that do not match", [](nlohmann::json& j) { j["control_steps"] = 6144; },
-                             "control_steps: must be iteration x 2048"},
+                             "control_steps: expected iteration x 2048"},
                         Case{"negative observation variance", [](nlohmann::json& j) { j["obs_rms"]["var"][0] = -2.0; },
                              "obs_rms.var[0]"}}) {
     INFO(c.what);

@@ -82,6 +82,6 @@ TEST_CASE("fabricate: a design with the wrong number of angles exits 2 naming th
                        (dir / "design.json").string() + "' --out '" + (dir / "out").string() + "'");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains("orientation_deg"));
-  CHECK_THAT(r.output, Catch::Contains("has 2 values but project 'five_link_fab' has 5 links"));
+  CHECK_THAT(r.output, Catch::Contains("expected an array of 5 numbers (degrees), one per link of project 'five_link_fab'"));
   CHECK(!fs::exists(dir / "out"));
 }

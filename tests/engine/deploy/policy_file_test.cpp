@@ -29,14 +29,14 @@ TEST_CASE("policy file: a consistent policy is accepted with its layer sizes") {
 }
 
 TEST_CASE("policy file: size mismatches, bad tags and bad values name the field") {
-  CHECK_THROWS_WITH(read_policy_file(tiny(), 16, 3), Catch::Contains("observation.mean: has 14 values, expected 16"));
+  CHECK_THROWS_WITH(read_policy_file(tiny(), 16, 3), Catch::Contains("layers[0].weights: rows have 14 inputs; this project's observation has 16 entries"));
   CHECK_THROWS_WITH(read_policy_file(tiny(), 14, 4), Catch::Contains("the robot has 4 joints"));
   CHECK_THROWS_WITH(read_policy_file(edited("fmt.json", "squama-policy-1", "ppo"), 14, 3),
-                    Catch::Contains("format: must be \"squama-policy-1\""));
+                    Catch::Contains("format: expected \"squama-policy-1\""));
   CHECK_THROWS_WITH(read_policy_file(edited("act.json", "\"linear\"", "\"relu\""), 14, 3),
-                    Catch::Contains("layers[1].activation: must be \"tanh\" or \"linear\""));
+                    Catch::Contains("layers[1].activation: expected \"linear\""));
   CHECK_THROWS_WITH(read_policy_file(edited("row.json", "[0.5, -0.5]]", "[0.5]]"), 14, 3),
-                    Catch::Contains("layers[1].weights[2]: has 1 values, expected 2"));
+                    Catch::Contains("layers[1].weights[2]: expected an array of 2, found an array of 1"));
   CHECK_THROWS_WITH(read_policy_file(edited("var.json", "1, 4, 1, 1]", "1, -4, 1, 1]"), 14, 3),
-                    Catch::Contains("observation.var: variances must be >= 0"));
+                    Catch::Contains("observation.var[11]: expected a finite number >= 0, found -4"));
 }

@@ -38,9 +38,9 @@ TEST_CASE("design file: missing file, bad JSON, wrong count and non-numbers are 
   CHECK_THROWS_WITH(read_design_file(bad, p), Catch::StartsWith(bad + ":3: not valid JSON"));
   std::string count = write("count.json", R"({"orientation_deg": [1, 2]})");
   CHECK_THROWS_WITH(read_design_file(count, p),
-                    Catch::Contains("orientation_deg: has 2 values but project 'three_link_square_rearward' has 3 links"));
+                    Catch::Contains("orientation_deg: expected an array of 3 numbers (degrees), one per link of project 'three_link_square_rearward'"));
   std::string text = write("text.json", R"({"orientation_deg": [1, "x", 3]})");
-  CHECK_THROWS_WITH(read_design_file(text, p), Catch::Contains("orientation_deg[1] (link 'mid'): must be a number"));
+  CHECK_THROWS_WITH(read_design_file(text, p), Catch::Contains("orientation_deg[1]: expected a number within [-1000000, 1000000], found \"x\""));
   std::string huge = write("huge.json", R"({"orientation_deg": [1, 1e999, 3]})");
   CHECK_THROWS_WITH(read_design_file(huge, p), Catch::Contains(huge + ": a number is not finite"));
   std::string none = write("none.json", R"({"orientations": []})");
