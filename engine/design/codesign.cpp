@@ -102,6 +102,7 @@ DesignRunResult run_codesign(const Project& p, const DesignEnvFactory& make_env,
   ls.evaluations = o.designs;
   ls.objective = "mean_eval_return";
   ls.progress = o.progress;
+  for (const Metric& m : make_env(d0)->summarize({}, {}).metrics) ls.metric_names.push_back(m.name);
   DesignLoop loop(p, ls);
   const fs::path dir(o.out_dir);
   // Resume: the controller after the last recorded round (a controller per

@@ -1,6 +1,7 @@
 #include "engine/design/design_loop.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <filesystem>
@@ -40,7 +41,8 @@ nlohmann::json record_json(const DesignRecord& r) {
 }
 
 // One record as record_json writes it; `previous` for the consistency checks.
-DesignRecord record_from_json(const JsonReader& j, size_t links, int index, const DesignRecord* previous) {
+DesignRecord record_from_json(const JsonReader& j, size_t links, int index, const DesignRecord* previous,
+                              const std::vector<std::string>& metric_names) {
   constexpr long long kMax = std::numeric_limits<long long>::max();
   DesignRecord r;
   r.evaluation = static_cast<int>(j["evaluation"].integer(index, index));
@@ -57,6 +59,11 @@ DesignRecord record_from_json(const JsonReader& j, size_t links, int index, cons
     r.refreshed.emplace_back(static_cast<int>(f[0].integer(0, index - 1)), f[1].number());
   }
   r.eval = task_summary_from_record(j["eval"]);
+  std::vector<std::string> names;
+  for (const Metric& m : r.eval.metrics) names.push_back(m.name);
+  if (names != metric_names)
+    j["eval"]["metrics"].error(fmt::format("expected the task's metrics [{}], found [{}]",
+                                           fmt::join(metric_names, ", "), fmt::join(names, ", ")));
   r.region_length = j["region_length"].number_or_null();
   r.control_steps = j["control_steps"].integer(previous ? previous->control_steps : 0, kMax);
   r.eval_control_steps = j["eval_control_steps"].integer(previous ? previous->eval_control_steps : 0, kMax);
@@ -93,7 +100,7 @@ void DesignLoop::load() {
     records.fail(fmt::format("at most {} records (this run's budget)", settings_.evaluations));
   for (size_t k = 0; k < n; ++k)
     cached_.push_back(record_from_json(records[k], p_.links.size(), static_cast<int>(k),
-                                       cached_.empty() ? nullptr : &cached_.back()));
+                                       cached_.empty() ? nullptr : &cached_.back(), settings_.metric_names));
   payload_ = j.value("payload", nlohmann::json(nullptr));
 }
 

@@ -66,6 +66,9 @@ struct DesignLoopSettings {
   bool resume = false;
   int evaluations = 0;     // the budget: designs to score
   std::string objective;   // best_design.json "objective": what the score means
+  // The task's metric names (Environment::summarize; none for open loop):
+  // every resumed record must carry exactly these.
+  std::vector<std::string> metric_names;
   std::function<void(const std::string&)> progress;  // one line per round
 };
 

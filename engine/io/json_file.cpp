@@ -8,15 +8,38 @@
 
 namespace squama {
 
+namespace {
+
+// The library's message without its "[json.exception.parse_error.101] parse
+// error at line 2, column 1: " prefix (the line is in file:line already).
+std::string plain(const char* what) {
+  std::string s = what;
+  if (s.rfind("[json.exception.", 0) == 0) s = s.substr(std::min(s.size(), s.find("] ") + 2));
+  for (const char* lead : {"parse error at ", "number overflow parsing "}) {
+    if (s.rfind(lead, 0) != 0) continue;
+    if (const size_t colon = s.find(": "); std::string(lead) == "parse error at " && colon != std::string::npos) {
+      const size_t col = s.find("column ");
+      const std::string column = col == std::string::npos ? "" : s.substr(col, s.find(':', col) - col) + ": ";
+      s = column + s.substr(colon + 2);
+    } else {
+      s = "'" + s.substr(std::string(lead).size()) + "'";
+      if (s.size() > 2 && s[1] == '\'' ) s = s.substr(1, s.size() - 2);
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
 nlohmann::json parse_json_text(const std::string& file, const std::string& text) {
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     size_t end = std::min<size_t>(e.byte, text.size());
     int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + long(end), '\n'));
-    throw_user_error(file, line, "", fmt::format("not valid JSON ({})", e.what()));
+    throw_user_error(file, line, "", fmt::format("not valid JSON ({})", plain(e.what())));
   } catch (const nlohmann::json::out_of_range& e) {
-    throw_user_error(file, 0, "", fmt::format("a number is not finite in double precision ({})", e.what()));
+    throw_user_error(file, 0, "", fmt::format("a number is not finite in double precision ({})", plain(e.what())));
   }
 }
 

@@ -190,3 +190,18 @@ TEST_CASE("design loop: a resume must match the identity and the recorded design
   CHECK_THROWS_AS(DesignLoop(one_link(), s), UserError);
   CHECK_THROWS_WITH(DesignLoop(one_link(), s), Catch::Contains("records[0].control_steps: expected an integer"));
 }
+
+TEST_CASE("design loop: a resumed record must carry the task's own metrics (fuzz finding: a renamed one was exit 1)") {
+  CodesignOptions o = sprint_options("loop_sprint_renamed");
+  o.stop_after = 1;
+  run_codesign(one_link(), sprint(), o);
+  const fs::path file = fs::path(o.out_dir) / "checkpoint.json";
+  nlohmann::json j = nlohmann::json::parse(read_file(file));
+  j["records"][0]["eval"]["metrics"][1][0] = "speed_m_s";
+  write_file_atomic(file, j.dump());
+  o.stop_after = 0;
+  o.resume = true;
+  CHECK_THROWS_WITH(run_codesign(one_link(), sprint(), o),
+                    Catch::Contains("records[0].eval.metrics: expected the task's metrics [distance_m, top_speed_m_s, "
+                                    "mean_speed_m_s], found [distance_m, speed_m_s, mean_speed_m_s]"));
+}

@@ -36,6 +36,10 @@ TEST_CASE("design file: missing file, bad JSON, wrong count and non-numbers are 
   CHECK_THROWS_WITH(read_design_file("/nonexistent/d.json", p), Catch::Contains("/nonexistent/d.json: no such file"));
   std::string bad = write("bad.json", "{\n  \"orientation_deg\": [1, 2,\n}");
   CHECK_THROWS_WITH(read_design_file(bad, p), Catch::StartsWith(bad + ":3: not valid JSON"));
+  // The library's own "[json.exception.parse_error.101] parse error at line 3" stays out (fuzz finding).
+  CHECK_THROWS_WITH(read_design_file(bad, p), !Catch::Contains("json.exception") && !Catch::Contains("parse error at"));
+  std::string overflow = write("overflow.json", R"({"orientation_deg": [1, 2, 1e999]})");
+  CHECK_THROWS_WITH(read_design_file(overflow, p), Catch::Contains("overflow.json: a number is not finite in double precision ('1e999')"));
   std::string count = write("count.json", R"({"orientation_deg": [1, 2]})");
   CHECK_THROWS_WITH(read_design_file(count, p),
                     Catch::Contains("orientation_deg: expected an array of 3 numbers (degrees), one per link of project 'three_link_square_rearward'"));
