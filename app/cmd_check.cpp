@@ -5,7 +5,7 @@
 
 #include "app/commands.h"
 #include "engine/io/data_dir.h"
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/report/project_summary.h"
 
 namespace squama::app {

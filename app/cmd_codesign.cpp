@@ -11,11 +11,11 @@
 #include "engine/design/codesign.h"
 #include "engine/design/codesign_problem.h"
 #include "engine/io/data_dir.h"
-#include "engine/io/project_writer.h"
+#include "engine/parsing/project_writer.h"
 #include "engine/io/run_manifest.h"
 #include "engine/learn/rollout.h"
 #include "engine/model/codesign_method.h"
-#include "engine/task/navigation_problem.h"
+#include "engine/problem/navigation_problem.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 

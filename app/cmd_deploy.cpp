@@ -7,7 +7,7 @@
 #include "app/commands.h"
 #include "engine/deploy/deploy_bundle.h"
 #include "engine/io/data_dir.h"
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 
 namespace squama::app {
 

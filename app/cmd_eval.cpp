@@ -7,7 +7,7 @@
 #include "app/commands.h"
 #include "engine/io/data_dir.h"
 #include "engine/learn/evaluate.h"
-#include "engine/task/navigation_problem.h"
+#include "engine/problem/navigation_problem.h"
 #include "engine/util/atomic_file.h"
 
 namespace squama::app {

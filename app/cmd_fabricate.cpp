@@ -7,7 +7,7 @@
 
 #include "app/commands.h"
 #include "engine/io/data_dir.h"
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/util/user_error.h"
 #include "engine/io/design_file.h"
 #include "fabrication/fabricate.h"

@@ -4,10 +4,10 @@
 #include <cstdio>
 
 #include "app/commands.h"
-#include "engine/io/project_writer.h"
+#include "engine/parsing/project_writer.h"
 #include "engine/io/data_dir.h"
 #include "engine/io/design_file.h"
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/design/design_objective.h"
 #include "engine/task/open_loop_run.h"
 #include "engine/util/angles.h"

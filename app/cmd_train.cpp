@@ -7,13 +7,13 @@
 
 #include "app/commands.h"
 #include "engine/io/data_dir.h"
-#include "engine/io/project_writer.h"
+#include "engine/parsing/project_writer.h"
 #include "engine/io/run_manifest.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "engine/learn/train_run.h"
 #include "engine/learn/rollout.h"
-#include "engine/task/navigation_problem.h"
+#include "engine/problem/navigation_problem.h"
 
 namespace squama::app {
 

@@ -3,7 +3,7 @@
 #   squama_sim     everything that includes Simbody headers (engine/sim/)
 #   squama_engine  tasks, learning, design, deployment: built on both
 file(GLOB_RECURSE SQUAMA_ALL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-set(SQUAMA_CORE_DIRS util io model scale friction report)
+set(SQUAMA_CORE_DIRS util io model scale parsing friction report)
 set(SQUAMA_CORE_SOURCES "")
 foreach(dir ${SQUAMA_CORE_DIRS})
   file(GLOB_RECURSE found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)

@@ -19,12 +19,16 @@ SIMBODY = ("Simbody.h", "SimTKcommon", "SimTKmath", "simbody/", "SimTKsimbody")
 
 # engine/<dir>: the engine directories it must not include.
 FORBIDDEN = {
-    "util": "io model scale friction report sim task learn design deploy scene bench edit",
-    "model": "io scale friction report sim task learn design deploy scene bench edit",
-    "friction": "io scale report sim task learn design deploy scene bench edit",
-    "sim": "task learn design deploy scene bench edit",
-    "task": "design deploy scene bench edit",
-    "learn": "design deploy scene bench edit",
+    "util": "io model scale parsing friction report sim task learn problem design deploy scene bench edit",
+    "model": "io scale parsing friction report sim task learn problem design deploy scene bench edit",
+    "friction": "io scale parsing report sim task learn problem design deploy scene bench edit",
+    "io": "scale parsing report sim task learn problem design deploy scene bench edit",
+    "scale": "parsing report sim task learn problem design deploy scene bench edit",
+    "parsing": "report sim task learn problem design deploy scene bench edit",
+    "sim": "task learn problem design deploy scene bench edit",
+    "task": "learn problem design deploy scene bench edit",
+    "learn": "problem design deploy scene bench edit",
+    "problem": "design deploy scene bench edit",
     "design": "deploy scene bench edit",
 }
 
@@ -53,6 +57,8 @@ def self_test():
     bad = {
         "engine/util/a.h": '#include "engine/learn/x.h"\n',
         "engine/task/b.cpp": '#include "engine/deploy/bundle_manifest.h"\n',
+        "engine/io/g.h": '#include "engine/scale/scale_library.h"\n',
+        "engine/task/h.h": '#include "engine/learn/evaluate.h"\n',
         "engine/learn/c.cpp": '#include "engine/design/codesign.h"\n',
         "engine/design/d.cpp": '#include <imgui.h>\n#include "app/commands.h"\n',
         "engine/learn/e.cpp": "#include <Simbody.h>\n",
@@ -60,7 +66,7 @@ def self_test():
         "engine/sim/ok.cpp": '#include <Simbody.h>\n#include "engine/model/project.h"\n',
     }
     found = list(violations(bad))
-    expected = 7  # every file but ok.cpp, d.cpp twice
+    expected = 9  # every file but ok.cpp, d.cpp twice
     if len(found) != expected:
         print(f"check_layers self-test: expected {expected} violations, found {len(found)}:", *found, sep="\n  ")
         return False

@@ -1,7 +1,7 @@
 // The shipped scale library, loaded once per test executable.
 #pragma once
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/scale/scale_library.h"
 #include "test_paths.h"
 

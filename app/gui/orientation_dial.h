@@ -1,6 +1,6 @@
 // A round dial for one angle: drag the needle (0 deg = +x, counter-clockwise
 // positive, like the link frame seen from above). Values snap to 0.1 deg so
-// they save exactly (engine/io/project_writer.h).
+// they save exactly (engine/parsing/project_writer.h).
 #pragma once
 
 namespace squama::gui {

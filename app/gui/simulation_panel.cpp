@@ -10,7 +10,7 @@
 #include "engine/scene/live_scene.h"
 #include "engine/scene/robot3d_scene.h"
 #include "engine/scene/robot_scene.h"
-#include "engine/task/navigation_problem.h"
+#include "engine/problem/navigation_problem.h"
 
 namespace squama::gui {
 

@@ -1,5 +1,5 @@
 // The workbench's Simulation tab: the project simulated live
-// (engine/task/live_run.h: its open-loop gait, or point navigation driven by
+// (engine/problem/live_run.h: its open-loop gait, or point navigation driven by
 // a loaded policy) with play/pause/step/reset, speed and a scrub slider over
 // the recorded history, seen from above or in 3D (the default in contact
 // mode). The model is rebuilt whenever the edited project or the policy
@@ -14,7 +14,7 @@
 #include "engine/model/project.h"
 #include "engine/scale/scale_library.h"
 #include "engine/sim/sim_model.h"
-#include "engine/task/live_run.h"
+#include "engine/problem/live_run.h"
 
 namespace squama::gui {
 

@@ -14,7 +14,7 @@
 #include "engine/scene/scene.h"
 #include "engine/learn/evaluate.h"
 #include "engine/sim/sim_model.h"
-#include "engine/task/live_run.h"
+#include "engine/problem/live_run.h"
 #include "fabrication/mesh_io.h"
 
 namespace squama::gui {

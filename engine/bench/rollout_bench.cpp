@@ -3,7 +3,7 @@
 #include <chrono>
 
 #include "engine/learn/ppo_update.h"
-#include "engine/task/navigation_problem.h"
+#include "engine/problem/navigation_problem.h"
 
 namespace squama {
 

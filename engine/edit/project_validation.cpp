@@ -1,7 +1,7 @@
 #include "engine/edit/project_validation.h"
 
-#include "engine/io/project_reader.h"
-#include "engine/io/project_writer.h"
+#include "engine/parsing/project_reader.h"
+#include "engine/parsing/project_writer.h"
 #include "engine/util/user_error.h"
 
 namespace squama::edit {

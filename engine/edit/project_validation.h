@@ -1,5 +1,5 @@
 // Validation of an in-memory (edited) project with exactly the rules of
-// `squama check`: the project is written as TOML (engine/io/project_writer.h)
+// `squama check`: the project is written as TOML (engine/parsing/project_writer.h)
 // and read back by the project reader. Line numbers in messages refer to the
 // file that saving would write.
 #pragma once

@@ -1,5 +1,5 @@
 // The in-memory project: robot, simulation settings, initial state, design,
-// task and optimizer, as read from one TOML file (engine/io/project_reader.h).
+// task and optimizer, as read from one TOML file (engine/parsing/project_reader.h).
 // SI units throughout; angles in radians.
 #pragma once
 

@@ -9,7 +9,7 @@
 #include "engine/model/project.h"
 #include "engine/scene/orbit_scene.h"
 #include "engine/scene/scene.h"
-#include "engine/task/live_run.h"
+#include "engine/problem/live_run.h"
 
 namespace squama::scene {
 

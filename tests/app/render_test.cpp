@@ -5,7 +5,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/model/rest_pose.h"
 #include "engine/scene/curves_scene.h"
 #include "engine/scene/friction_chart.h"
@@ -14,7 +14,7 @@
 #include "engine/scene/robot3d_scene.h"
 #include "engine/scene/robot_scene.h"
 #include "engine/scene/run_scenes.h"
-#include "engine/task/live_run.h"
+#include "engine/problem/live_run.h"
 #include "engine/scene/topology_scene.h"
 #include "engine/scene/view.h"
 #include "png_probe.h"

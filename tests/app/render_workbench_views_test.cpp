@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/io/run_folder.h"
 #include "engine/model/rest_pose.h"
 #include "engine/scene/curves_scene.h"

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <map>
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/util/angles.h"
 #include "fabrication/mesh_measure.h"
 #include "fabrication/mesh_validity.h"

@@ -4,7 +4,7 @@
 
 #include <limits>
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"

@@ -15,7 +15,7 @@
 #include <catch2/catch.hpp>
 
 #include "engine/learn/train_run.h"
-#include "engine/task/navigation_problem.h"
+#include "engine/problem/navigation_problem.h"
 #include "engine/util/angles.h"
 #include "scale_library_fixture.h"
 

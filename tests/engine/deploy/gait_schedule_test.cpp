@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "engine/deploy/servo_map.h"
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/util/angles.h"
 #include "engine/util/user_error.h"
 #include "test_paths.h"

@@ -12,7 +12,7 @@
 #include "engine/deploy/deploy_bundle.h"
 #include "engine/deploy/servo_map.h"
 #include "engine/deploy/servo_stream.h"
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/util/atomic_file.h"
 #include "test_paths.h"
 

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "engine/deploy/servo_map.h"
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "test_paths.h"
 
 using namespace squama;

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "engine/edit/project_validation.h"
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/util/angles.h"
 #include "engine/util/user_error.h"
 #include "scale_library_fixture.h"

@@ -3,7 +3,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "test_paths.h"

@@ -2,7 +2,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/util/angles.h"
 #include "scale_library_fixture.h"
 #include "test_paths.h"

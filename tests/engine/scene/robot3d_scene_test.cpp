@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/model/rest_pose.h"
 #include "engine/scene/palette.h"
 #include "engine/scene/robot3d_scene.h"

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/io/trajectory.h"
 #include "engine/model/rest_pose.h"
 #include "engine/scene/curves_scene.h"

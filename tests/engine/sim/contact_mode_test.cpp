@@ -2,7 +2,7 @@
 // anisotropic friction, with the normal force from the contact.
 #include <catch2/catch.hpp>
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/task/open_loop_run.h"
 #include "scale_library_fixture.h"
 #include "test_paths.h"

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "engine/friction/friction_law.h"
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/task/open_loop_run.h"
 #include "engine/util/angles.h"
 #include "scale_library_fixture.h"

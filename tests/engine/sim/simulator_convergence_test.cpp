@@ -4,7 +4,7 @@
 // over 10 s amplifies tiny heading differences.
 #include <catch2/catch.hpp>
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/model/chain_robot.h"
 #include "engine/task/open_loop_run.h"
 #include "scale_library_fixture.h"

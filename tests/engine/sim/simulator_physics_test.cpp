@@ -6,7 +6,7 @@
 #include <cmath>
 #include <thread>
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/model/chain_robot.h"
 #include "engine/task/open_loop_run.h"
 #include "engine/util/angles.h"

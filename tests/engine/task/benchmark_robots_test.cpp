@@ -6,7 +6,7 @@
 
 #include "engine/learn/evaluate.h"
 #include "engine/model/topology.h"
-#include "engine/task/navigation_problem.h"
+#include "engine/problem/navigation_problem.h"
 #include "scale_library_fixture.h"
 
 using namespace squama;

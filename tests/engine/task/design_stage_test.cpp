@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "engine/task/design_stage.h"
-#include "engine/task/navigation_problem.h"
+#include "engine/problem/navigation_problem.h"
 #include "engine/util/angles.h"
 #include "scale_library_fixture.h"
 

@@ -5,7 +5,7 @@
 #include "engine/task/observation_layout.h"
 #include "engine/io/data_dir.h"
 #include "engine/learn/ppo_update.h"
-#include "engine/task/navigation_problem.h"
+#include "engine/problem/navigation_problem.h"
 #include "test_paths.h"
 
 using namespace squama;

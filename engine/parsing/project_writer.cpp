@@ -1,4 +1,4 @@
-#include "engine/io/project_writer.h"
+#include "engine/parsing/project_writer.h"
 
 #include <fmt/format.h>
 

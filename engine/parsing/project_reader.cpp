@@ -1,4 +1,4 @@
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 
 #include <fmt/format.h>
 

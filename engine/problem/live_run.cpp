@@ -1,4 +1,4 @@
-#include "engine/task/live_run.h"
+#include "engine/problem/live_run.h"
 
 #include <algorithm>
 #include <cmath>

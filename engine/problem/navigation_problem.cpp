@@ -1,10 +1,10 @@
-#include "engine/task/navigation_problem.h"
+#include "engine/problem/navigation_problem.h"
 
 #include <fmt/format.h>
 
 #include "engine/task/observation_layout.h"
 #include "engine/io/design_file.h"
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/util/user_error.h"
 
 namespace squama {

@@ -1,10 +1,10 @@
-#include "engine/io/project_writer.h"
+#include "engine/parsing/project_writer.h"
 
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/util/angles.h"
 #include "scale_library_fixture.h"
 #include "test_paths.h"

@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "engine/io/project_reader.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/scene/live_scene.h"
 #include "engine/scene/palette.h"
-#include "engine/task/live_run.h"
+#include "engine/problem/live_run.h"
 #include "engine/task/open_loop_run.h"
 #include "scale_library_fixture.h"
 #include "test_paths.h"
