@@ -104,28 +104,26 @@ std::string JsonReader::string() const {
   return node_->get<std::string>();
 }
 
-std::vector<double> JsonReader::numbers(size_t expected) const {
-  const size_t n = size(expected);
+// Every entry of an array of `expected` entries, read by `one`.
+template <class Read>
+std::vector<double> each(const JsonReader& j, size_t expected, Read one) {
+  const size_t n = j.size(expected);
   std::vector<double> out;
   out.reserve(n);
-  for (size_t i = 0; i < n; ++i) out.push_back((*this)[i].number());
+  for (size_t i = 0; i < n; ++i) out.push_back(one(j[i]));
   return out;
+}
+
+std::vector<double> JsonReader::numbers(size_t expected) const {
+  return each(*this, expected, [](const JsonReader& e) { return e.number(); });
 }
 
 std::vector<double> JsonReader::numbers(size_t expected, double lo, double hi) const {
-  const size_t n = size(expected);
-  std::vector<double> out;
-  out.reserve(n);
-  for (size_t i = 0; i < n; ++i) out.push_back((*this)[i].number(lo, hi));
-  return out;
+  return each(*this, expected, [&](const JsonReader& e) { return e.number(lo, hi); });
 }
 
 std::vector<double> JsonReader::non_negatives(size_t expected) const {
-  const size_t n = size(expected);
-  std::vector<double> out;
-  out.reserve(n);
-  for (size_t i = 0; i < n; ++i) out.push_back((*this)[i].non_negative());
-  return out;
+  return each(*this, expected, [](const JsonReader& e) { return e.non_negative(); });
 }
 
 nlohmann::json read_json_file(const std::string& file) { return parse_json_text(file, read_file(file)); }
