@@ -76,9 +76,12 @@ DesignRunResult run_codesign(const Project& p, const DesignEnvFactory& make_env,
     if (joint) return std::make_unique<DesignStageEnvironment>(make_env(d0), free.indices(), d0);
     return make_env(d);
   };
-  const int task_actions = make_env(d0)->action_size();
-  int observations = 0, actions = 0, design_inputs = 0;
+  int task_actions = 0, observations = 0, actions = 0, design_inputs = 0;
+  std::vector<std::string> metric_names;
   {
+    const std::unique_ptr<Environment> task = make_env(d0);
+    task_actions = task->action_size();
+    for (const Metric& m : task->summarize({}, {}).metrics) metric_names.push_back(m.name);
     std::unique_ptr<Environment> env = task_env(d0);
     observations = env->observation_size();
     actions = env->action_size();
@@ -102,7 +105,7 @@ DesignRunResult run_codesign(const Project& p, const DesignEnvFactory& make_env,
   ls.evaluations = o.designs;
   ls.objective = "mean_eval_return";
   ls.progress = o.progress;
-  for (const Metric& m : make_env(d0)->summarize({}, {}).metrics) ls.metric_names.push_back(m.name);
+  ls.metric_names = metric_names;
   DesignLoop loop(p, ls);
   const fs::path dir(o.out_dir);
   // Resume: the controller after the last recorded round (a controller per

@@ -222,7 +222,7 @@ class Search {
     // Converged before the budget (e.g. COBYLA's trust radius): restart from
     // the best design so far with a fresh NLopt run until the budget is spent.
     while (!stopping()) {
-      const int before = s_size();
+      const int before = loop_.size();
       ctx.first = false;
       x = free_part(loop_.history()[static_cast<size_t>(std::max(loop_.best(), 0))].orientation);
       Rng rng(o_.seed, 0xA110 + static_cast<std::uint64_t>(before));
@@ -236,11 +236,9 @@ class Search {
       } catch (const nlopt::forced_stop&) {
       } catch (const nlopt::roundoff_limited&) {
       }
-      if (s_size() == before) break;  // NLopt made no progress at all
+      if (loop_.size() == before) break;  // NLopt made no progress at all
     }
   }
-
-  int s_size() const { return loop_.size(); }
 
   const Project& p_;
   const ObjectiveFactory& make_;

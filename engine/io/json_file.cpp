@@ -15,17 +15,12 @@ namespace {
 std::string plain(const char* what) {
   std::string s = what;
   if (s.rfind("[json.exception.", 0) == 0) s = s.substr(std::min(s.size(), s.find("] ") + 2));
-  for (const char* lead : {"parse error at ", "number overflow parsing "}) {
-    if (s.rfind(lead, 0) != 0) continue;
-    if (const size_t colon = s.find(": "); std::string(lead) == "parse error at " && colon != std::string::npos) {
-      const size_t col = s.find("column ");
-      const std::string column = col == std::string::npos ? "" : s.substr(col, s.find(':', col) - col) + ": ";
-      s = column + s.substr(colon + 2);
-    } else {
-      s = "'" + s.substr(std::string(lead).size()) + "'";
-      if (s.size() > 2 && s[1] == '\'' ) s = s.substr(1, s.size() - 2);
-    }
+  if (const std::string lead = "parse error at "; s.rfind(lead, 0) == 0) {
+    // "parse error at line 2, column 1: syntax error ..." -> "column 1: syntax error ..."
+    const size_t col = s.find("column "), colon = s.find(": ");
+    if (col != std::string::npos && colon != std::string::npos) s = s.substr(col, s.find(':', col) - col) + s.substr(colon);
   }
+  if (const std::string lead = "number overflow parsing "; s.rfind(lead, 0) == 0) s = s.substr(lead.size());
   return s;
 }
 

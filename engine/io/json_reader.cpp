@@ -21,6 +21,16 @@ std::string shown(const nlohmann::json& j) {
   return s;
 }
 
+// Every entry of an array of `expected` entries, read by `one`.
+template <class Read>
+std::vector<double> each(const JsonReader& j, size_t expected, Read one) {
+  const size_t n = j.size(expected);
+  std::vector<double> out;
+  out.reserve(n);
+  for (size_t i = 0; i < n; ++i) out.push_back(one(j[i]));
+  return out;
+}
+
 }  // namespace
 
 JsonReader::JsonReader(std::string file, const nlohmann::json& node, std::string path)
@@ -102,16 +112,6 @@ bool JsonReader::boolean() const {
 std::string JsonReader::string() const {
   if (!node_->is_string()) fail("a string");
   return node_->get<std::string>();
-}
-
-// Every entry of an array of `expected` entries, read by `one`.
-template <class Read>
-std::vector<double> each(const JsonReader& j, size_t expected, Read one) {
-  const size_t n = j.size(expected);
-  std::vector<double> out;
-  out.reserve(n);
-  for (size_t i = 0; i < n; ++i) out.push_back(one(j[i]));
-  return out;
 }
 
 std::vector<double> JsonReader::numbers(size_t expected) const {
