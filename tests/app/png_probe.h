@@ -1,10 +1,11 @@
-// Reading rendered PNGs back in the app tests: colours near a pixel,
-// colour counts.
+// Reading rendered PNGs and GIFs back in the app tests: colours near a
+// pixel, colour counts, the frames of an animation.
 #pragma once
 
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "engine/scene/scene.h"
 #include "engine/util/vec2.h"
@@ -24,5 +25,16 @@ struct Png {
 
 // REQUIREs that the file decodes.
 Png load_png(const std::filesystem::path& file);
+
+// An animated GIF decoded by stb_image (not the giflib that wrote it): every
+// frame composited to RGBA, and each frame's delay [ms].
+struct Gif {
+  int width = 0, height = 0;
+  std::vector<Png> frames;
+  std::vector<int> delays_ms;
+  // Pixels whose RGB differs (L1 > 30) between frames a and b.
+  size_t changed_pixels(size_t a, size_t b) const;
+};
+Gif load_gif(const std::filesystem::path& file);
 
 }  // namespace squama::test

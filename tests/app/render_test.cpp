@@ -148,6 +148,16 @@ TEST_CASE("render: a trajectory gives frame sequences and an animated GIF") {
   std::string head(6, '\0');
   in.read(head.data(), 6);
   CHECK(head == "GIF89a");
+  // Decoded independently (stb_image): 4 frames of 64 x 48 at the default 10
+  // frames per second, and the robot moves between the first and the last.
+  const test::Gif g = test::load_gif(dir / "walk.gif");
+  REQUIRE(g.frames.size() == 4);
+  CHECK(g.width == 64);
+  CHECK(g.height == 48);
+  for (int d : g.delays_ms) CHECK(d == 100);
+  INFO("pixels changed between frames 0 and 3: " << g.changed_pixels(0, 3));
+  CHECK(g.changed_pixels(0, 3) > 20);
+  CHECK(g.frames[0].distinct_colours() > 2);
   // At t = 0.5 s the head has moved 0.05 m forward: the view follows the trajectory.
   Png half = render("--view simulation --time 0.5" + traj, dir / "t.png");
   Project p = read_project(kProject, test::shipped_scales());

@@ -73,7 +73,15 @@ TEST_CASE("render: --frames without a trajectory renders a live simulation as a 
                             (dir / "walk.gif").string() + "'");
   INFO(r.output);
   CHECK(r.exit_code == 0);
-  CHECK(fs::file_size(dir / "walk.gif") > 100);
+  // Decoded independently (stb_image): 5 frames of 80 x 60, each a picture
+  // (more than the background), and the simulated robot moves across them.
+  const test::Gif g = test::load_gif(dir / "walk.gif");
+  REQUIRE(g.frames.size() == 5);
+  CHECK(g.width == 80);
+  CHECK(g.height == 60);
+  for (const test::Png& f : g.frames) CHECK(f.distinct_colours() > 2);
+  INFO("pixels changed between the first and the last frame: " << g.changed_pixels(0, 4));
+  CHECK(g.changed_pixels(0, 4) > 20);
 }
 
 TEST_CASE("render: a run folder's curves.csv and design history") {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include "engine/design/codesign.h"
 #include "engine/learn/policy_json.h"
@@ -56,20 +57,46 @@ CodesignOptions options(const std::string& method, int designs, const std::strin
 
 }  // namespace
 
-TEST_CASE("codesign: the trust region moves to strong designs while one controller keeps learning") {
+// Measured on this stand-in, 40 rounds, seeds 4 (the test's), 1, 2, 3, 5, by
+// the hidden "[.baseline]" case at the end of this file:
+//                    mean gain, last 10 rounds    mean return, last 10    best return
+//   trust_region     0.99 0.98 1.00 0.67 0.98     10.4 10.9 10.6 7.3 10.4  10.8 11.0 10.6 9.5 10.4
+//   random_shared    0.71 0.52 0.65 0.71 0.66      8.1  7.5  8.2 7.7  8.0   9.4  6.5 10.4 9.4  7.2
+//   fixed_rl         0.25 (the start design)       5.0  5.0  4.4 4.4  4.3   5.1  4.8  4.4 4.4  4.3
+// Random proposals with the same warm-started controller (random_shared)
+// also find a strong design by luck (best gain 0.9998 at seed 4), so the test
+// asks what only a working trust region does: propose strong designs late
+// (bound 0.85: random stays at the circle's mean gain, 0.625, and at most
+// 0.71) and keep the controller good on them (bound 9.5 against random's 8.1
+// on the same seed), and beat random's best on the same seed.
+TEST_CASE("codesign: the trust region moves to strong designs while one controller keeps learning, unlike random proposals") {
   const CodesignOptions o = options("trust_region", 40, "codesign_tr");
   const DesignRunResult r = run_codesign(one_link(), stand_in(), o);
+  const DesignRunResult rnd = run_codesign(one_link(), stand_in(), options("random_shared", 40, "codesign_random"));
   REQUIRE(r.history.size() == 40);
+  REQUIRE(rnd.history.size() == 40);
   CHECK(r.finished);
   CHECK(r.history[0].orientation[0] == 5.0);
   const DesignRecord& best = r.history[static_cast<size_t>(r.best)];
-  INFO("best design " << best.orientation[0] << " rad, return " << best.score << "; start " << r.history[0].score);
-  CHECK(gain(best.orientation[0]) > 0.9);       // within ~35 deg of the optimum
-  CHECK(best.score > r.history[0].score + 2.0);  // the warm-started controller got much better
-  // Later rounds propose strong designs: the mean gain of the last ten beats the first ten.
-  double early = 0, late = 0;
-  for (int i = 0; i < 10; ++i) early += gain(r.history[i].orientation[0]), late += gain(r.history[30 + i].orientation[0]);
-  CHECK(late > early);
+  const DesignRecord& rnd_best = rnd.history[static_cast<size_t>(rnd.best)];
+  auto late = [](const DesignRunResult& h, auto value) {
+    double sum = 0;
+    for (size_t i = 30; i < 40; ++i) sum += value(h.history[i]) / 10.0;
+    return sum;
+  };
+  auto late_gain = [&](const DesignRunResult& h) { return late(h, [](const DesignRecord& d) { return gain(d.orientation[0]); }); };
+  auto late_return = [&](const DesignRunResult& h) { return late(h, [](const DesignRecord& d) { return d.score; }); };
+  INFO("trust region: best design " << best.orientation[0] << " rad, return " << best.score << " (start "
+                                    << r.history[0].score << "), last 10 rounds gain " << late_gain(r) << ", return "
+                                    << late_return(r));
+  INFO("random_shared: best return " << rnd_best.score << ", last 10 rounds gain " << late_gain(rnd) << ", return "
+                                     << late_return(rnd));
+  CHECK(gain(best.orientation[0]) > 0.9);  // within ~35 deg of the optimum
+  CHECK(best.score > rnd_best.score);      // measured 10.8 against 9.4
+  CHECK(best.score > 8.0);                 // the fixed start design's controller reaches 5.1
+  CHECK(late_gain(r) > 0.85);
+  CHECK(late_gain(rnd) < 0.85);
+  CHECK(late_return(r) > 9.5);
   CHECK(r.history.back().control_steps == 40 * 512);
   for (const char* f : {"design_history.csv", "best_design.json", "policy.json", "final_policy.json", "checkpoint.json"})
     CHECK(std::filesystem::exists(std::filesystem::path(o.out_dir) / f));
@@ -177,4 +204,21 @@ TEST_CASE("codesign: BodyGen-MLP's policy chooses the design in a design stage a
   CHECK(control.ac.observations() == 4);
   CHECK(control.ac.actions() == 2);
   CHECK(whole.ac.observations() == 5);
+}
+
+// The measurements behind the co-design bounds (hidden; one line per method and seed).
+TEST_CASE("codesign baselines: the trust region against random proposals and the fixed design", "[.baseline]") {
+  for (const char* m : {"trust_region", "random_shared", "fixed_rl"})
+    for (std::uint64_t seed : {4u, 1u, 2u, 3u, 5u}) {
+      CodesignOptions o = options(m, 40, std::string("codesign_baseline_") + m);
+      o.ppo.seed = seed;
+      const DesignRunResult r = run_codesign(one_link(), stand_in(), o);
+      double late_gain = 0, late_return = 0;
+      for (size_t i = 30; i < 40; ++i) {
+        late_gain += gain(r.history[i].orientation[0]) / 10.0;
+        late_return += r.history[i].score / 10.0;
+      }
+      std::cout << m << " seed " << seed << ": last 10 rounds gain " << late_gain << ", return " << late_return
+                << "; best return " << r.history[static_cast<size_t>(r.best)].score << "\n";
+    }
 }

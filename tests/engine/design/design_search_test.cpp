@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include "engine/design/design_search.h"
 #include "engine/util/angles.h"
@@ -86,10 +87,18 @@ TEST_CASE("design search: the trust region finds the optimum and beats random se
   CHECK(csv.rfind("iteration,evaluation,restart,l0_deg,l1_deg,l2_deg,score,score_se,centre,centre_score,best_score,tr_side_deg,diverged,control_steps", 0) == 0);
 }
 
-TEST_CASE("design search: global BO and NLopt improve on the start design within the budget") {
+// Best score on the bowl (maximum 3), seeds 1..20, measured by the hidden
+// "[.baseline]" case below:
+//                 30 evaluations          60 evaluations
+//   bo            2.935 - 2.992           2.967 - 2.998
+//   trust_region  2.940 - 2.998           2.993 - 2.99998
+//   random        1.461 - 2.861           1.783 - 2.861
+// The bounds (BO 2.9 in 30, COBYLA 2.9 in 40, the trust region 2.97 in 60)
+// lie above every random search.
+TEST_CASE("design search: global BO and NLopt come closer to the optimum than any random search of the same budget") {
   const Project p = three_links();
   const DesignRunResult bo = run_design_search(p, bowl(), options("bo", 30, "ds_bo"));
-  CHECK(best_score(bo) > 2.5);
+  CHECK(best_score(bo) > 2.9);
   DesignSearchOptions o = options("nlopt", 40, "ds_nlopt");
   o.batch = 1;
   o.settings.nlopt_algorithm = "LN_COBYLA";
@@ -170,4 +179,19 @@ TEST_CASE("design search: a diverging design is recorded and the search goes on"
   CHECK(best_score(r) > 2.5);
   const std::string csv = read_file(fs::path(o.out_dir) / "design_history.csv");
   CHECK(csv.find(",,") != std::string::npos);  // the diverged score is an empty cell
+}
+
+// The measurements behind the bounds above (hidden; prints one line per method and budget).
+TEST_CASE("design search baselines: best bowl score per method over 20 seeds", "[.baseline]") {
+  const Project p = three_links();
+  for (const char* m : {"bo", "random", "trust_region"})
+    for (int evaluations : {30, 60}) {
+      std::cout << m << ", " << evaluations << " evaluations:";
+      for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+        DesignSearchOptions o = options(m, evaluations, std::string("ds_baseline_") + m);
+        o.seed = seed;
+        std::cout << " " << best_score(run_design_search(p, bowl(), o));
+      }
+      std::cout << "\n";
+    }
 }

@@ -55,3 +55,19 @@ TEST_CASE("simulator: the Fig. 2 two-link robot at the default step is within 2%
   Project p = read_project(test::project_path("fig2_directional.toml").string(), test::shipped_scales());
   check_converged(p, 10.0, 0.1517, 0.1528);
 }
+
+// README calls the linearly implicit stepper stable up to 5 ms. At 5 ms the
+// square-wave robot is still within 2% of the 8x-finer reference (measured
+// 0.4%: 1.4719 m against 1.4774 m at 0.625 ms) and its heading within 0.3 rad
+// (measured 15.3 deg against 5.9 deg, 0.16 rad). Stepping the servo stiffness
+// explicitly (the mutation check's servo_explicit_stiffness) does not survive
+// this step: 3.41 m and 126 deg.
+TEST_CASE("simulator: at the 5 ms step the square-wave robot stays within 2% of the reference, servo stiffness implicit") {
+  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
+  RunSummary coarse = run(p, 0.005, 10.0);
+  RunSummary fine = run(p, 0.000625, 10.0);
+  INFO("5 ms: " << coarse.com_displacement << " m, heading " << coarse.heading_change << " rad; 0.625 ms: "
+                << fine.com_displacement << " m, " << fine.heading_change << " rad");
+  CHECK(std::abs(coarse.com_displacement - fine.com_displacement) <= 0.02 * fine.com_displacement);
+  CHECK(std::abs(coarse.heading_change - fine.heading_change) < 0.3);
+}
