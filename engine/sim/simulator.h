@@ -1,5 +1,7 @@
-// One simulated robot (per worker): its Simbody state on a shared SimModel,
-// the servo commands, and a fixed-step integrator (see step()).
+// One simulated robot (per worker): a thin owner of its state (SimState) on a
+// shared SimModel. The concerns are free functions over plain state in their
+// own files: initial_state (reset), implicit_step and implicit_friction (the
+// integrator), divergence (diagnostics), link_kinematics (observations).
 #pragma once
 
 #include <Eigen/Core>
@@ -7,15 +9,12 @@
 #include <vector>
 
 #include "engine/model/rest_pose.h"
+#include "engine/sim/divergence.h"
 #include "engine/sim/sim_model.h"
-#include "engine/util/user_error.h"
 
 namespace squama {
 
-// A simulation that blew up (non-finite state or runaway speed).
-struct SimulationDiverged : UserError {
-  using UserError::UserError;
-};
+struct SimState;  // engine/sim/sim_state.h
 
 class Simulator {
  public:
@@ -35,9 +34,9 @@ class Simulator {
   // UserError for a wrong count or a non-finite orientation.
   void reset(const std::vector<double>& orientation);
   // reset(orientation()): the same design again (initially the project's).
-  void reset() { reset(std::vector<double>(orientation_)); }
+  void reset() { reset(std::vector<double>(orientation())); }
   // The design of the current run [rad], one per link.
-  const std::vector<double>& orientation() const { return orientation_; }
+  const std::vector<double>& orientation() const;
   // Servo targets [rad] per joint, clamped to the joint limits.
   void set_targets(const std::vector<double>& targets);
 
@@ -52,7 +51,7 @@ class Simulator {
   }
 
   double time() const;
-  long steps_taken() const { return steps_; }
+  long steps_taken() const;
 
   // Observations (each realizes the state as needed).
   void link_poses(std::vector<LinkPose>& out) const;
@@ -62,7 +61,7 @@ class Simulator {
   void link_velocities(std::vector<Vec2>& linear, std::vector<double>& angular) const;
   void joint_angles(std::vector<double>& out) const;
   void joint_rates(std::vector<double>& out) const;
-  const std::vector<double>& targets() const { return targets_; }
+  const std::vector<double>& targets() const;
   Vec2 center_of_mass() const;
   double kinetic_energy() const;
   // Friction force [N, world] per contact point (model().contacts() order).
@@ -72,16 +71,8 @@ class Simulator {
   void mass_matrices(Eigen::MatrixXd& simbody, Eigen::MatrixXd& planar);
 
  private:
-  void check_finite() const;
-  void update_planar_kinematics();
-  void add_implicit_friction(double h);
-
   const SimModel* model_;
-  struct State;
-  std::unique_ptr<State> s_;
-  std::vector<double> targets_;
-  std::vector<double> orientation_;
-  long steps_ = 0;
+  std::unique_ptr<SimState> s_;
 };
 
 }  // namespace squama

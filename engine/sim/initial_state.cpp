@@ -1,0 +1,85 @@
+#include "engine/sim/initial_state.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "engine/model/rest_pose.h"
+#include "engine/sim/force_elements.h"
+#include "engine/sim/sim_model.h"
+#include "engine/sim/sim_model_impl.h"
+#include "engine/util/user_error.h"
+
+namespace squama {
+
+void allocate_workspace(const SimModel& model, SimState& s) {
+  const SimModelImpl& m = model.impl();
+  s.state = m.system.getDefaultState();
+  s.A.resize(m.nu, m.nu);
+  s.rhs.resize(m.nu);
+  s.du.resize(m.nu);
+  s.Jc.resize(2, m.nu);
+  s.zero_udot.resize(m.nu);
+  s.zero_udot = 0.0;
+  s.residual.resize(m.nu);
+  s.columns.reserve(m.nu);
+  s.origin.resize(model.link_count());
+  for (int i = 0; i < model.link_count(); ++i) {
+    const Link& l = model.project().links[i];
+    int root = model.topology().roots[model.topology().body_of_link[i]];
+    s.inertia.push_back({l.mass, l.mass * (l.length * l.length + l.width * l.width) / 12.0,
+                         m.root_u[i], root, m.joints_to_root[i]});
+  }
+  for (SimTK::UIndex k : m.joint_u) s.joint_u.push_back(k);
+  s.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m.nu);
+  s.joint_world.resize(model.joint_count());
+}
+
+void set_initial_state(const SimModel& model, const std::vector<double>& orientation, SimState& s) {
+  const SimModelImpl& m = model.impl();
+  const Project& p = model.project();
+  const Topology& topo = model.topology();
+  if (static_cast<int>(orientation.size()) != model.link_count())
+    throw UserError(fmt::format("{}: a design needs one orientation per link ({}), got {}", p.source_file,
+                                model.link_count(), orientation.size()));
+  for (size_t i = 0; i < orientation.size(); ++i)
+    if (!std::isfinite(orientation[i]))
+      throw UserError(fmt::format("{}: orientation of link '{}' is not finite ({})", p.source_file, p.links[i].name,
+                                  orientation[i]));
+  s.orientation = orientation;
+  // A fresh state: no cache entry, discrete variable or time of the last run
+  // is carried over (the orientation is set before anything is realized).
+  s.state = m.system.getDefaultState();
+  SimTK::State& st = s.state;
+  m.friction->set_orientations(st, s.orientation);
+  st.setTime(0.0);
+  std::vector<LinkPose> pose = rest_poses(p, topo);
+  SimTK::Vector& q = st.updQ();
+  st.updU() = 0.0;
+  for (int j = 0; j < model.joint_count(); ++j) q[m.joint_q[j]] = p.joints[j].rest_angle;
+  for (int body = 0; body < topo.body_count(); ++body) {
+    int root = topo.roots[body];
+    const SimTK::MobilizedBody& b = m.matter.getMobilizedBody(m.link_body[root]);
+    // Contact mode: resting on the ground at the static sinkage.
+    double z = model.contact_mode() ? 0.5 * p.links[root].height - p.sim.contact_sinkage : 0.0;
+    b.setQToFitTransform(st, SimTK::Transform(SimTK::Rotation(pose[root].theta, SimTK::ZAxis),
+                                              SimTK::Vec3(pose[root].x, pose[root].y, z)));
+    // Rigid-body motion given for the reference link.
+    const BodyInitial& init = initial_for_body(p, topo, body);
+    int ref = init.link_index >= 0 ? init.link_index : root;
+    Vec2 r{pose[root].x - pose[ref].x, pose[root].y - pose[ref].y};
+    double w = init.angular_velocity;
+    b.setUToFitVelocity(st, SimTK::SpatialVec(SimTK::Vec3(0, 0, w),
+                                              SimTK::Vec3(init.velocity.x - w * r.y, init.velocity.y + w * r.x, 0)));
+  }
+  s.targets.assign(model.joint_count(), 0.0);
+  SimTK::Vector& servo = m.servo->upd_servo_state(st);
+  for (int j = 0; j < model.joint_count(); ++j) {
+    s.targets[j] = p.joints[j].rest_angle;
+    servo[j] = s.targets[j];
+    servo[model.joint_count() + j] = 0.0;
+  }
+  s.steps = 0;
+}
+
+}  // namespace squama

@@ -1,0 +1,21 @@
+// Initial conditions: the work space a model needs, and the state a run
+// starts from (the design, rest joint angles, the project's initial pose and
+// velocities, servo setpoints at rest). Simbody side: engine/sim/*.cpp only.
+#pragma once
+
+#include <vector>
+
+#include "engine/sim/sim_state.h"
+
+namespace squama {
+
+// Sizes every work array of `s` for `model` (once, before the first reset).
+void allocate_workspace(const SimModel& model, SimState& s);
+
+// A fresh copy of the model's default state with the scale orientation d_i
+// [rad] of every link, time 0, the project's initial state and the servo
+// setpoints and targets at the rest angles: nothing of an earlier run
+// survives. Throws UserError for a wrong count or a non-finite orientation.
+void set_initial_state(const SimModel& model, const std::vector<double>& orientation, SimState& s);
+
+}  // namespace squama

@@ -1,0 +1,40 @@
+// The plain per-worker state of one simulation, shared by the stepping
+// concerns (initial_state, implicit_step, implicit_friction, divergence,
+// link_kinematics) as free functions over (SimModel, SimState), the way
+// MuJoCo's engine_* files work on (mjModel, mjData). Simulator owns one.
+// Simbody side: included only by engine/sim/*.cpp.
+#pragma once
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "engine/sim/simbody_guard.h"
+#include "engine/sim/planar_mass_matrix.h"
+#include "engine/util/vec2.h"
+
+namespace squama {
+
+class SimModel;
+
+struct SimState {
+  SimTK::State state;
+  std::vector<double> targets;      // servo targets [rad] per joint, within the joint limits
+  std::vector<double> orientation;  // the design d_i [rad] per link
+  long steps = 0;
+
+  // Work space of a step (sized once by allocate_workspace()).
+  SimTK::Matrix M;                      // mass matrix
+  SimTK::Vector qdot;                   // contact mode: N(q) u
+  SimTK::Vector zero_udot, residual;    // inverse dynamics
+  Eigen::MatrixXd A;                    // M + h * implicit servo and friction terms
+  Eigen::VectorXd rhs, du;
+  Eigen::MatrixXd Jc;                   // 2 x n contact point Jacobian
+  std::vector<int> columns;             // its non-zero columns
+  std::vector<Vec2> origin;             // per link origin
+  std::vector<PlanarLinkInertia> inertia;  // planar mass matrix inputs
+  std::vector<int> joint_u;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  std::vector<Vec2> joint_world;        // joint axis locations
+};
+
+}  // namespace squama
