@@ -25,7 +25,7 @@ function(squama_test_executable name dir)
   endif()
 endfunction()
 
-squama_test_executable(squama_engine_tests engine squama_engine)
+squama_test_executable(squama_engine_tests engine squama_engine tomlplusplus::tomlplusplus)  # toml++: io/toml_table_test
 squama_test_executable(squama_app_tests app squama_engine squama_gui)
 squama_test_executable(squama_fabrication_tests fabrication squama_fabrication)
 

@@ -91,7 +91,7 @@ class TrustRegionMethod final : public DesignMethod {
     std::vector<DesignVector> out;
     std::vector<bool> taken(static_cast<size_t>(C.rows()), false);
     const Eigen::MatrixXd F = gp.samples(C, count, rng);
-    for (int q = 0; q < count; ++q) {
+    for (int q = 0; q < count && q < C.rows(); ++q) {
       const Eigen::VectorXd f = F.col(q);
       Eigen::Index pick = -1;
       for (Eigen::Index c = 0; c < C.rows(); ++c)
@@ -184,17 +184,22 @@ class GlobalBoMethod final : public DesignMethod {
     const GpHyper hyper = fitted.hyper();
     Eigen::MatrixXd C = latin_hypercube(candidates_, dims_, rng);
     std::vector<DesignVector> out;
-    for (int q = 0; q < count; ++q) {
+    // A candidate once picked is out of the batch: with a noisy GP the
+    // believer's fake observation can leave its EI the highest still.
+    std::vector<bool> taken(static_cast<size_t>(C.rows()), false);
+    for (int q = 0; q < count && q < C.rows(); ++q) {
       const PeriodicGp gp = q == 0 ? fitted : PeriodicGp(believed.matrix(), believed.scores(), hyper);
       Eigen::VectorXd mean, var;
       gp.predict(C, mean, &var);
       const double best = *std::max_element(believed.y.begin(), believed.y.end());
-      Eigen::Index pick = 0;
+      Eigen::Index pick = -1;
       double top = -1.0;
       for (Eigen::Index c = 0; c < C.rows(); ++c) {
+        if (taken[static_cast<size_t>(c)]) continue;
         const double ei = expected_improvement(mean[c], var[c], best);
-        if (ei > top) top = ei, pick = c;
+        if (pick < 0 || ei > top) top = ei, pick = c;
       }
+      taken[static_cast<size_t>(pick)] = true;
       out.push_back(row(C, pick));
       believed.add({out.back()}, {mean[pick]});  // kriging believer
     }
