@@ -90,7 +90,7 @@ TEST_CASE("design search: the trust region finds the optimum and beats random se
 // Best score on the bowl (maximum 3), seeds 1..20, measured by the hidden
 // "[.baseline]" case below:
 //                 30 evaluations          60 evaluations
-//   bo            2.935 - 2.992           2.967 - 2.998
+//   bo            2.935 - 2.992           2.970 - 2.998
 //   trust_region  2.940 - 2.998           2.993 - 2.99998
 //   random        1.461 - 2.861           1.783 - 2.861
 // The bounds (BO 2.9 in 30, COBYLA 2.9 in 40, the trust region 2.97 in 60)

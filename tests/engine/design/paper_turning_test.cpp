@@ -17,7 +17,7 @@
 //  --seeds 10 --evaluations 40 --seed 1`):
 //   trust_region 1112  979 1001 1101  973  970  982 1117 1128 1116  (mean 1048)
 //   random        875  798  963 1111  923 1050  875 1030  962  857  (mean  944)
-//   bo           1078 1098 1118 1106 1104 1102 1021 1101 1085 1109  (mean 1092)
+//   bo           1093 1098 1118 1106 1104 1131 1095 1101 1085 1109  (mean 1104)
 // The trust region wins 8 of 10 seeds against random (the paper runs 3). On
 // seeds 1-3 its mean is 1030 deg against random's 879: the bound, 960 deg,
 // sits between. A uniformly random design turns 360 +- 251 deg.
