@@ -12,13 +12,12 @@
 #include <functional>
 #include <vector>
 
-#include "engine/task/environment.h"
-#include "engine/task/nav_summary.h"
+#include "engine/task/navigation_environment.h"
 #include "engine/util/vec2.h"
 
 namespace squama {
 
-class PointMassNavigation final : public Environment {
+class PointMassNavigation final : public NavigationEnvironment {
  public:
   explicit PointMassNavigation(double force_gain = 1.0) : gain_(force_gain) {}
   // A stand-in with a design: the force gain is gain_of_design(design), and
@@ -38,11 +37,6 @@ class PointMassNavigation final : public Environment {
   void reset(Rng& rng) override;
   void observe(double* obs) const override;
   StepResult step(const double* action, Rng& rng) override;
-  EpisodeMetrics metrics() const override { return nav_episode_metrics(metrics_); }
-  TaskSummary summarize(const std::vector<EpisodeMetrics>& episodes, const std::vector<double>& returns) const override {
-    return summarize_navigation(episodes, returns, body_length());
-  }
-  const NavMetrics& nav_metrics() const { return metrics_; }
 
  private:
   void new_goal(Rng& rng);
@@ -51,7 +45,6 @@ class PointMassNavigation final : public Environment {
   Vec2 pos_, vel_, goal_;
   double t_ = 0, goal_start_ = 0, distance_ = 0;
   int steps_ = 0;
-  NavMetrics metrics_;
 };
 
 }  // namespace squama

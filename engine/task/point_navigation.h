@@ -18,12 +18,11 @@
 #include <vector>
 
 #include "engine/sim/simulator.h"
-#include "engine/task/environment.h"
-#include "engine/task/nav_summary.h"
+#include "engine/task/navigation_environment.h"
 
 namespace squama {
 
-class PointNavigation final : public Environment {
+class PointNavigation final : public NavigationEnvironment {
  public:
   // `orientation`: the design [rad], one per link. `owned` (optional) keeps
   // the model alive with the environment (see NavigationProblem::make_env).
@@ -39,11 +38,6 @@ class PointNavigation final : public Environment {
   void reset(Rng& rng) override;
   void observe(double* obs) const override;
   StepResult step(const double* action, Rng& rng) override;
-  EpisodeMetrics metrics() const override { return nav_episode_metrics(metrics_); }
-  TaskSummary summarize(const std::vector<EpisodeMetrics>& episodes, const std::vector<double>& returns) const override {
-    return summarize_navigation(episodes, returns, body_length());
-  }
-  const NavMetrics& nav_metrics() const { return metrics_; }
 
   // step() in three phases, for a viewer that draws every physics step:
   // begin_step(action), advance() steps_per_control() times (it throws
@@ -73,7 +67,6 @@ class PointNavigation final : public Environment {
   double target_start_ = 0.0, distance_ = 0.0;
   std::vector<double> q_, q_prev_, refs_;
   mutable std::vector<LinkPose> poses_;
-  NavMetrics metrics_;
 };
 
 }  // namespace squama

@@ -41,7 +41,7 @@ OptimizerSettings settings() {
 
 }  // namespace
 
-TEST_CASE("design methods: random designs are uniform on [0, 2 pi) in every dimension and ignore the scores") {
+TEST_CASE("design methods: random designs are uniform on 0..2 pi in every dimension and ignore the scores") {
   std::unique_ptr<DesignMethod> m = make_random_method(3);
   const std::vector<DesignVector> d = drive(*m, 500, 4, 1);
   double mean[3] = {0, 0, 0};

@@ -145,7 +145,7 @@ TEST_CASE("rollout: the buffer is the same bits for 1, 2 and 3 worker threads") 
   CHECK(a.episodes.size() == 6);
 }
 
-TEST_CASE("parallel_blocks: contiguous blocks covering [0, n) on separate threads, and the first error rethrown") {
+TEST_CASE("parallel_blocks: contiguous blocks covering 0..n on separate threads, and the first error rethrown") {
   std::vector<int> owner(10, -1);
   std::vector<std::thread::id> ids(3);
   parallel_blocks(10, 3, [&](int begin, int end) {

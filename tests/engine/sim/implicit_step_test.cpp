@@ -1,0 +1,54 @@
+// sim/implicit_step: the integrator. Passive motion only loses energy (the
+// implicit friction and servo terms add none), and the implicit servo tracks a
+// held reference within the joint limits.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <thread>
+
+#include "engine/parsing/project_reader.h"
+#include "engine/model/chain_robot.h"
+#include "engine/task/open_loop_run.h"
+#include "engine/util/angles.h"
+#include "scale_library_fixture.h"
+#include "test_paths.h"
+
+using namespace squama;
+
+TEST_CASE("simulator: with no actuation and initial velocities kinetic energy never increases") {
+  ChainSpec spec;
+  spec.links = 5;
+  spec.kp = 0.0;
+  spec.kd = 0.0;
+  Project p = make_chain_robot(spec);
+  p.task.type = TaskType::none;
+  p.initial.all.velocity = {0.6, 0.3};
+  p.initial.all.angular_velocity = 4.0;
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  double ke = sim.kinetic_energy();
+  REQUIRE(ke > 0.01);
+  double worst = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    sim.step();
+    double next = sim.kinetic_energy();
+    worst = std::max(worst, next - ke);
+    ke = next;
+  }
+  INFO("largest increase " << worst << " J");
+  CHECK(worst <= 1e-12);
+  CHECK(ke < 1e-4);  // friction brought it (nearly) to rest within 3 s
+}
+
+TEST_CASE("simulator: servos track a held reference within the joint limits") {
+  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
+  p.task.type = TaskType::none;
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  sim.set_targets({deg_to_rad(45), deg_to_rad(-170)});  // the second is clamped to -120 deg
+  sim.run(2000);
+  std::vector<double> q;
+  sim.joint_angles(q);
+  CHECK(q[0] == Approx(deg_to_rad(45)).margin(deg_to_rad(2)));
+  CHECK(q[1] == Approx(deg_to_rad(-120)).margin(deg_to_rad(2)));
+}
