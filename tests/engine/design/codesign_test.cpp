@@ -196,7 +196,14 @@ TEST_CASE("codesign: BodyGen-MLP's policy chooses the design in a design stage a
   CHECK(r.history.back().control_steps == 30 * 512);
   const DesignRecord& best = r.history[static_cast<size_t>(r.best)];
   INFO("best design " << best.orientation[0] << " rad (gain " << gain(best.orientation[0]) << "), return " << best.score);
-  CHECK(gain(r.history.back().orientation[0]) > gain(5.0) + 0.2);  // the policy moved the design toward strong ones
+  // The policy moves its design toward strong ones: measured, the gain of the
+  // chosen design rises from 0.25 to 0.98, 0.91 on average over the last 10
+  // rows. A policy whose design output were ignored stays at 0.25; one that
+  // chose uniformly at random would average 0.625 (SE 0.08 over 10).
+  double late = 0;
+  for (size_t i = 20; i < 30; ++i) late += gain(r.history[i].orientation[0]) / 10.0;
+  INFO("mean gain of the last 10 chosen designs " << late);
+  CHECK(late > 0.8);
   // policy.json is the task controller (the point mass's 4 inputs, 2 actions),
   // joint_policy.json the whole joint policy (the stage input in front).
   const Policy control = load_policy((fs::path(o.out_dir) / "policy.json").string());
