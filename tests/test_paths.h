@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include "engine/util/user_error.h"
+
 namespace squama::test {
 
 std::filesystem::path source_dir();
@@ -22,5 +24,16 @@ struct CommandResult {
 CommandResult run_command(const std::string& command);
 // Runs the built `squama` with the given arguments (shell-quoted by the caller).
 CommandResult run_squama(const std::string& args);
+
+// The message of the UserError that f() throws ("" when it throws none).
+template <typename F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const UserError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 }  // namespace squama::test

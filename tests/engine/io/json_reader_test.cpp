@@ -11,18 +11,9 @@
 #include "test_paths.h"
 
 using namespace squama;
+using test::error_of;
 
 namespace {
-
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 const nlohmann::json kDoc = nlohmann::json::parse(R"({
   "records": [{"score": 1.5, "orientation_deg": [0, 90]}, {"score": "high", "orientation_deg": [1]}],

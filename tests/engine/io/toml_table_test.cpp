@@ -5,8 +5,10 @@
 
 #include "engine/io/toml_table.h"
 #include "engine/util/user_error.h"
+#include "test_paths.h"
 
 using namespace squama;
+using test::error_of;
 
 namespace {
 
@@ -22,16 +24,6 @@ length = 0.1
 length = -0.2
 colour = "red"
 )";
-
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 }  // namespace
 

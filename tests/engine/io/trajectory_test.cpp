@@ -2,33 +2,15 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include "engine/parsing/project_reader.h"
+
 #include "engine/io/trajectory.h"
-#include "engine/model/rest_pose.h"
-#include "engine/scene/curves_scene.h"
-#include "engine/scene/friction_chart.h"
-#include "engine/scene/palette.h"
-#include "engine/scene/robot_scene.h"
-#include "engine/scene/ticks.h"
-#include "engine/scene/topology_scene.h"
-#include "engine/scene/view.h"
 #include "engine/util/angles.h"
 #include "scale_library_fixture.h"
-#include "test_paths.h"
 
 using namespace squama;
-using namespace squama::scene;
-
-namespace {
-
-Project three_link() {
-  return read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
-}
-
-}  // namespace
 
 TEST_CASE("trajectory: poses are read per link and interpolated in time") {
-  Project p = three_link();
+  Project p = test::shipped_project("three_link_square_rearward.toml");
   std::string csv = "t,com_x,head_x,head_y,head_theta,mid_x,mid_y,mid_theta,tail_x,tail_y,tail_theta\n"
                     "0,0,0,0,3.1,-0.1,0,0,-0.2,0,0\n"
                     "1,0,1,2,-3.1,0.9,2,0,0.8,2,0\n";

@@ -1,20 +1,9 @@
 // scene/curves_scene: training and design curves drawn as polylines.
 #include <catch2/catch.hpp>
 
-#include <cmath>
-#include "engine/parsing/project_reader.h"
-#include "engine/io/trajectory.h"
-#include "engine/model/rest_pose.h"
+#include "engine/io/csv_table.h"
 #include "engine/scene/curves_scene.h"
-#include "engine/scene/friction_chart.h"
 #include "engine/scene/palette.h"
-#include "engine/scene/robot_scene.h"
-#include "engine/scene/ticks.h"
-#include "engine/scene/topology_scene.h"
-#include "engine/scene/view.h"
-#include "engine/util/angles.h"
-#include "scale_library_fixture.h"
-#include "test_paths.h"
 
 using namespace squama;
 using namespace squama::scene;

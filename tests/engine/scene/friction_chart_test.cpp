@@ -2,28 +2,17 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include "engine/parsing/project_reader.h"
-#include "engine/io/trajectory.h"
-#include "engine/model/rest_pose.h"
-#include "engine/scene/curves_scene.h"
+
 #include "engine/scene/friction_chart.h"
 #include "engine/scene/palette.h"
-#include "engine/scene/robot_scene.h"
-#include "engine/scene/ticks.h"
-#include "engine/scene/topology_scene.h"
-#include "engine/scene/view.h"
 #include "engine/util/angles.h"
 #include "scale_library_fixture.h"
-#include "test_paths.h"
 
 using namespace squama;
 using namespace squama::scene;
 
 namespace {
 
-Project three_link() {
-  return read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
-}
 
 const Polyline* find_line(const Scene& s, Color c) {
   for (const auto& l : s.polylines)
@@ -51,7 +40,7 @@ TEST_CASE("friction_chart: raw profile points sit at mu_k along k*45deg + orient
 }
 
 TEST_CASE("friction_chart: one chart per link, side by side") {
-  Project p = three_link();
+  Project p = test::shipped_project("three_link_square_rearward.toml");
   Scene all = friction_charts_scene(p, test::shipped_scales());
   Scene one = friction_charts_scene(p, test::shipped_scales(), 1);
   CHECK(all.boxes.empty());

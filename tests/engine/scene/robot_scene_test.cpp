@@ -1,34 +1,15 @@
 // scene/robot_scene: the robot drawn as data, one box per link.
 #include <catch2/catch.hpp>
 
-#include <cmath>
-#include "engine/parsing/project_reader.h"
-#include "engine/io/trajectory.h"
 #include "engine/model/rest_pose.h"
-#include "engine/scene/curves_scene.h"
-#include "engine/scene/friction_chart.h"
-#include "engine/scene/palette.h"
 #include "engine/scene/robot_scene.h"
-#include "engine/scene/ticks.h"
-#include "engine/scene/topology_scene.h"
-#include "engine/scene/view.h"
-#include "engine/util/angles.h"
 #include "scale_library_fixture.h"
-#include "test_paths.h"
 
 using namespace squama;
 using namespace squama::scene;
 
-namespace {
-
-Project three_link() {
-  return read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
-}
-
-}  // namespace
-
 TEST_CASE("robot_scene: one box per link at its pose, with the link's size") {
-  Project p = three_link();
+  Project p = test::shipped_project("three_link_square_rearward.toml");
   Scene s = scene_from_poses(p, rest_poses(p));
   REQUIRE(s.boxes.size() == 3);
   CHECK(s.boxes[1].center.x == Approx(-0.1));

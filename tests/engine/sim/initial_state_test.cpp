@@ -2,15 +2,9 @@
 // a reset forgets the earlier run, and the design can change between runs.
 #include <catch2/catch.hpp>
 
-#include <cmath>
-#include <thread>
-
 #include "engine/parsing/project_reader.h"
-#include "engine/model/chain_robot.h"
 #include "engine/task/open_loop_run.h"
-#include "engine/util/angles.h"
 #include "scale_library_fixture.h"
-#include "test_paths.h"
 
 using namespace squama;
 

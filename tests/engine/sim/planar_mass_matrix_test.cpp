@@ -2,15 +2,9 @@
 // Simbody's general one on bent, moving chains.
 #include <catch2/catch.hpp>
 
-#include <cmath>
-#include <thread>
-
-#include "engine/parsing/project_reader.h"
 #include "engine/model/chain_robot.h"
-#include "engine/task/open_loop_run.h"
-#include "engine/util/angles.h"
+#include "engine/sim/simulator.h"
 #include "scale_library_fixture.h"
-#include "test_paths.h"
 
 using namespace squama;
 
