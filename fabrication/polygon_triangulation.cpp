@@ -6,16 +6,19 @@ namespace squama::fab {
 
 namespace {
 
-// Strictly inside triangle abc (counter-clockwise), boundary excluded.
-bool strictly_inside(Vec2 p, Vec2 a, Vec2 b, Vec2 c) {
-  return cross(b - a, p - a) > 0 && cross(c - b, p - b) > 0 && cross(a - c, p - c) > 0;
+// Inside triangle abc (counter-clockwise) or on its boundary. A vertex on the
+// diagonal ca blocks the ear too: clipping it would leave a polygon that
+// touches itself there (an L-shape's inner corner on the diagonal did).
+bool inside_or_on(Vec2 p, Vec2 a, Vec2 b, Vec2 c) {
+  return cross(b - a, p - a) >= 0 && cross(c - b, p - b) >= 0 && cross(a - c, p - c) >= 0;
 }
 
 }  // namespace
 
 double twice_signed_area(const std::vector<Vec2>& outline) {
   double s = 0;
-  for (size_t i = 0; i < outline.size(); ++i) s += cross(outline[i], outline[(i + 1) % outline.size()]);
+  for (size_t i = 0; i < outline.size(); ++i)
+    s += cross(outline[i], outline[(i + 1) % outline.size()]);
   return s;
 }
 
@@ -35,7 +38,7 @@ std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<Vec2>& out
       bool empty = true;
       for (int j : left) {
         if (j == ia || j == ib || j == ic) continue;
-        if (strictly_inside(outline[j], a, b, c)) {
+        if (inside_or_on(outline[j], a, b, c)) {
           empty = false;
           break;
         }
