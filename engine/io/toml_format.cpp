@@ -13,24 +13,37 @@ std::string toml_number(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   if (v == 0 && std::signbit(v)) return "-0.0";  // "-0" would read as the integer 0
-  return fmt::format("{}", v);                     // shortest round-trip representation
+  // Shortest round-trip representation, always a TOML float: fmt writes a
+  // whole number without a point ("-9752986040066116"), which TOML reads as an
+  // integer, and toml++ will not give one beyond 2^53 as a double.
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
 }
 
 std::string toml_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     unsigned char u = static_cast<unsigned char>(c);
-    if (c == '"') out += "\\\"";
-    else if (c == '\\') out += "\\\\";
-    else if (c == '\n') out += "\\n";
-    else if (c == '\t') out += "\\t";
-    else if (u < 0x20 || u == 0x7f) out += fmt::format("\\u{:04X}", u);
-    else out += c;
+    if (c == '"')
+      out += "\\\"";
+    else if (c == '\\')
+      out += "\\\\";
+    else if (c == '\n')
+      out += "\\n";
+    else if (c == '\t')
+      out += "\\t";
+    else if (u < 0x20 || u == 0x7f)
+      out += fmt::format("\\u{:04X}", u);
+    else
+      out += c;
   }
   return out + "\"";
 }
 
-std::string toml_vec2(Vec2 v) { return "[" + toml_number(v.x) + ", " + toml_number(v.y) + "]"; }
+std::string toml_vec2(Vec2 v) {
+  return "[" + toml_number(v.x) + ", " + toml_number(v.y) + "]";
+}
 
 std::string toml_numbers(const std::vector<double>& v) {
   std::string out = "[";
