@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "engine/task/observation_layout.h"
 #include "engine/io/design_file.h"
 #include "engine/parsing/project_reader.h"
+#include "engine/task/observation_layout.h"
 #include "engine/util/user_error.h"
 
 namespace squama {
@@ -18,9 +18,12 @@ ActionScaling NavigationProblem::action_scaling() const {
   return joint_limit_scaling(lo, hi);
 }
 
-std::unique_ptr<Environment> NavigationProblem::make_env() const { return make_env(project.design.orientation); }
+std::unique_ptr<Environment> NavigationProblem::make_env() const {
+  return make_env(project.design.orientation);
+}
 
-std::unique_ptr<Environment> NavigationProblem::make_env(const std::vector<double>& orientation) const {
+std::unique_ptr<Environment> NavigationProblem::make_env(
+    const std::vector<double>& orientation) const {
   auto own = std::make_shared<const SimModel>(project, scales);
   return std::make_unique<PointNavigation>(*own, orientation, own);
 }
@@ -65,14 +68,18 @@ void NavTrajectory::record(int episode, int step, const PointNavigation& env) {
   csv += "\n";
 }
 
-ActionRule navigation_policy_rule(const Policy& policy, const Project& project, const std::string& file) {
-  const int links = static_cast<int>(project.links.size()), joints = static_cast<int>(project.joints.size());
-  const int observations = 2 * links + 2 * joints + 2;
+ActionRule navigation_policy_rule(const Policy& policy, const Project& project,
+                                  const std::string& file) {
+  const int links = static_cast<int>(project.links.size()),
+            joints = static_cast<int>(project.joints.size());
+  const int observations = observation_size(project);
   if (policy.ac.observations() != observations || policy.ac.actions() != joints)
-    throw UserError(fmt::format(
-        "{}: the policy has {} observations and {} actions; {} ({} links, {} joints) needs {} and {}", file,
-        policy.ac.observations(), policy.ac.actions(), project.source_file.empty() ? project.name : project.source_file,
-        links, joints, observations, joints));
+    throw UserError(
+        fmt::format("{}: the policy has {} observations and {} actions; {} ({} links, {} joints) "
+                    "needs {} and {}",
+                    file, policy.ac.observations(), policy.ac.actions(),
+                    project.source_file.empty() ? project.name : project.source_file, links, joints,
+                    observations, joints));
   return deterministic_policy(policy);
 }
 

@@ -1,5 +1,7 @@
 #include "engine/report/project_summary.h"
 
+#include <algorithm>
+
 #include "engine/model/enum_names.h"
 
 #include <fmt/format.h>
@@ -26,38 +28,46 @@ std::string project_summary(const Project& p, const ScaleLibrary& scales) {
                      p.description.empty() ? "" : " - " + p.description);
   out += fmt::format("file     {}\n", p.source_file);
   out += fmt::format("mode     {}, time step {} s, control {} Hz ({} steps per action)\n",
-                     name_of(sim_mode_names(), p.sim.mode), p.sim.time_step,
-                     p.sim.control_rate,
+                     name_of(sim_mode_names(), p.sim.mode), p.sim.time_step, p.sim.control_rate,
                      static_cast<long>(std::lround(1.0 / (p.sim.control_rate * p.sim.time_step))));
-  out += fmt::format("robot    {} links, {} joints, {} bodies, {} DOFs (planar), total length {:.3f} m, "
-                     "body length {:.3f} m (head '{}'), total mass {:.3f} kg\n",
-                     p.links.size(), p.joints.size(), topo.body_count(), planar_dofs(topo, p),
-                     p.total_length(), p.body_length(), p.links.empty() ? "" : p.links[0].name, p.total_mass());
-  out += fmt::format("\n  {:<3} {:<12} {:>8} {:>8} {:>8} {:>8}  {:<14} {:>9} {:>6} {:>5}\n", "#",
-                     "link", "length_m", "width_m", "height_m", "mass_kg", "scale",
+  out += fmt::format(
+      "robot    {} links, {} joints, {} bodies, {} DOFs (planar), total length {:.3f} m, "
+      "body length {:.3f} m (head '{}'), total mass {:.3f} kg\n",
+      p.links.size(), p.joints.size(), topo.body_count(), planar_dofs(topo, p), p.total_length(),
+      p.body_length(), p.links.empty() ? "" : p.links[0].name, p.total_mass());
+  // Name columns as wide as the longest name, so long names keep the table aligned.
+  size_t link_w = 12, scale_w = 14, joint_w = 10;
+  for (const Link& l : p.links)
+    link_w = std::max(link_w, l.name.size()), scale_w = std::max(scale_w, l.scale.size());
+  for (const Joint& j : p.joints) joint_w = std::max(joint_w, j.name.size());
+  out += fmt::format("\n  {:<3} {:<{}} {:>8} {:>8} {:>8} {:>8}  {:<{}} {:>10} {:>6} {:>5}\n", "#",
+                     "link", link_w, "length_m", "width_m", "height_m", "mass_kg", "scale", scale_w,
                      "orient_deg", "frozen", "body");
   for (size_t i = 0; i < p.links.size(); ++i) {
     const Link& l = p.links[i];
-    out += fmt::format("  {:<3} {:<12} {:>8.4f} {:>8.4f} {:>8.4f} {:>8.4f}  {:<14} {:>9.1f} {:>6} {:>5}\n",
-                       i + 1, l.name, l.length, l.width, l.height, l.mass, l.scale,
-                       rad_to_deg(p.design.orientation[i]), p.design.frozen[i] ? "yes" : "no",
-                       topo.body_of_link[i] + 1);
+    out += fmt::format(
+        "  {:<3} {:<{}} {:>8.4f} {:>8.4f} {:>8.4f} {:>8.4f}  {:<{}} {:>10.1f} {:>6} {:>5}\n", i + 1,
+        l.name, link_w, l.length, l.width, l.height, l.mass, l.scale, scale_w,
+        rad_to_deg(p.design.orientation[i]), p.design.frozen[i] ? "yes" : "no",
+        topo.body_of_link[i] + 1);
   }
   if (!p.joints.empty()) {
-    out += fmt::format("\n  {:<3} {:<10} {:<12} {:<12} {:>9} {:>16} {:>5} {:>6} {:>6} {:>7}\n", "#",
-                       "joint", "parent", "child", "rest_deg", "limits_deg", "servo", "kp", "kd",
-                       "tau_max");
+    out += fmt::format("\n  {:<3} {:<{}} {:<{}} {:<{}} {:>9} {:>16} {:>5} {:>6} {:>6} {:>7}\n", "#",
+                       "joint", joint_w, "parent", link_w, "child", link_w, "rest_deg",
+                       "limits_deg", "servo", "kp", "kd", "tau_max");
     for (size_t j = 0; j < p.joints.size(); ++j) {
       const Joint& jt = p.joints[j];
-      out += fmt::format("  {:<3} {:<10} {:<12} {:<12} {:>9.1f} {:>16} {:>5} {:>6.3g} {:>6.3g} {:>7.3g}\n",
-                         j + 1, jt.name, p.links[jt.parent].name, p.links[jt.child].name,
-                         rad_to_deg(jt.rest_angle),
-                         fmt::format("[{:.0f}, {:.0f}]", rad_to_deg(jt.lower), rad_to_deg(jt.upper)),
-                         jt.servo_id, jt.kp, jt.kd, jt.torque_limit);
+      out += fmt::format(
+          "  {:<3} {:<{}} {:<{}} {:<{}} {:>9.1f} {:>16} {:>5} {:>6.3g} {:>6.3g} {:>7.3g}\n", j + 1,
+          jt.name, joint_w, p.links[jt.parent].name, link_w, p.links[jt.child].name, link_w,
+          rad_to_deg(jt.rest_angle),
+          fmt::format("[{:.0f}, {:.0f}]", rad_to_deg(jt.lower), rad_to_deg(jt.upper)), jt.servo_id,
+          jt.kp, jt.kd, jt.torque_limit);
     }
   }
   out += fmt::format("\ntask     {}", task_type_name(p.task.type));
-  if (p.task.type == TaskType::open_loop) out += fmt::format(" ({} gait waves)", p.task.gait.size());
+  if (p.task.type == TaskType::open_loop)
+    out += fmt::format(" ({} gait waves)", p.task.gait.size());
   out += fmt::format("\noptimizer {} (seed {}, budget {} control steps)\n", p.optimizer.method,
                      p.optimizer.seed, p.optimizer.budget_control_steps);
   out += "\nscales used:\n";
