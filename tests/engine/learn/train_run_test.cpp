@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "engine/learn/train_run.h"
@@ -42,4 +43,31 @@ TEST_CASE(
   CHECK(a.eval.summary.mean_return == b.eval.summary.mean_return);
   CHECK(read_file(std::filesystem::path(straight.out_dir) / "policy.json") ==
         read_file(std::filesystem::path(cut.out_dir) / "policy.json"));
+}
+
+TEST_CASE(
+    "train run: the run folder holds the curve, the policy, the checkpoint and the final "
+    "evaluation") {
+  PpoConfig cfg;
+  cfg.seed = 4;
+  cfg.envs = 2;
+  cfg.steps_per_env = 64;
+  cfg.minibatches = 4;
+  cfg.total_steps = 3 * cfg.batch();
+  TrainRunOptions opt;
+  opt.out_dir = test::temp_dir("train_run_files").string();
+  opt.eval_episodes = 3;
+  std::vector<std::string> progress;
+  opt.progress = [&](const std::string& line) { progress.push_back(line); };
+  const TrainRunResult r = train_run(cfg, point_mass, opt);
+  REQUIRE(r.finished);
+  const std::filesystem::path dir = opt.out_dir;
+  for (const char* f : {"curves.csv", "policy.json", "checkpoint.json", "eval.json"})
+    CHECK(std::filesystem::exists(dir / f));
+  const std::string curves = read_file(dir / "curves.csv");
+  CHECK(std::count(curves.begin(), curves.end(), '\n') ==
+        1 + 3);  // header and one row per iteration
+  CHECK(progress.size() >= 3);
+  CHECK(r.eval.summary.episodes == 3);
+  CHECK(r.state.control_steps == 3 * cfg.batch());
 }
