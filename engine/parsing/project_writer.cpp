@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <utility>
+
 #include "engine/io/toml_format.h"
 #include "engine/model/enum_names.h"
 #include "engine/util/angles.h"
@@ -11,9 +13,15 @@ namespace squama {
 
 namespace {
 
-double to_rad(double deg) { return deg_to_rad(deg); }
-double to_wrapped_rad(double deg) { return wrap_two_pi(deg_to_rad(deg)); }
-std::string deg(double rad) { return toml_number(exact_degrees(rad, to_rad)); }
+double to_rad(double deg) {
+  return deg_to_rad(deg);
+}
+double to_wrapped_rad(double deg) {
+  return wrap_two_pi(deg_to_rad(deg));
+}
+std::string deg(double rad) {
+  return toml_number(exact_degrees(rad, to_rad));
+}
 
 // Appends `key = value` lines.
 struct Out {
@@ -26,8 +34,12 @@ struct Out {
   void boolean(const std::string& key, bool v) { kv(key, v ? "true" : "false"); }
 };
 
-const char* wave_name(Wave w) { return name_of(wave_names(), w); }
-const char* objective_name(Objective o) { return name_of(objective_names(), o); }
+const char* wave_name(Wave w) {
+  return name_of(wave_names(), w);
+}
+const char* objective_name(Objective o) {
+  return name_of(objective_names(), o);
+}
 
 void write_body_initial(Out& o, const BodyInitial& b) {
   o.kv("position", toml_vec2(b.position));
@@ -72,13 +84,12 @@ void write_settings(Out& o, const Project& p) {
   const SimulationSettings& s = p.sim;
   o.section("[simulation]");
   o.str("mode", name_of(sim_mode_names(), s.mode));
-  o.num("time_step", s.time_step);
-  o.num("control_rate", s.control_rate);
-  o.num("duration", s.duration);
-  o.num("gravity", s.gravity);
-  o.num("friction_eps", s.friction_eps);
-  o.num("friction_temperature", s.friction_temperature);
-  o.num("max_speed", s.max_speed);
+  const std::pair<const char*, double> numbers[] = {
+      {"time_step", s.time_step},       {"control_rate", s.control_rate},
+      {"duration", s.duration},         {"gravity", s.gravity},
+      {"friction_eps", s.friction_eps}, {"friction_temperature", s.friction_temperature},
+      {"max_speed", s.max_speed}};
+  for (const auto& [key, value] : numbers) o.num(key, value);
 
   o.section("[initial]");
   write_body_initial(o, p.initial.all);
@@ -129,11 +140,13 @@ void write_optimizer(Out& o, const Project& p) {
   const OptimizerSettings& s = p.optimizer;
   o.section("[optimizer]");
   o.str("method", s.method);
-  o.integer("seed", static_cast<long long>(s.seed));
-  o.integer("budget_control_steps", s.budget_control_steps);
-  o.integer("workers", s.workers);
-  o.integer("ppo_iterations_per_design", s.ppo_iterations_per_design);
-  o.integer("eval_episodes", s.eval_episodes);
+  const std::pair<const char*, long long> integers[] = {
+      {"seed", static_cast<long long>(s.seed)},
+      {"budget_control_steps", s.budget_control_steps},
+      {"workers", s.workers},
+      {"ppo_iterations_per_design", s.ppo_iterations_per_design},
+      {"eval_episodes", s.eval_episodes}};
+  for (const auto& [key, value] : integers) o.integer(key, value);
   o.str("external_command", s.external_command);
   o.num("external_timeout_s", s.external_timeout);
   o.str("nlopt_algorithm", s.nlopt_algorithm);
