@@ -32,5 +32,6 @@ void add_train_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_design_command(CLI::App& app);
 void add_codesign_command(CLI::App& app);
+void add_batch_command(CLI::App& app);
 
 }  // namespace squama::app

@@ -19,17 +19,18 @@ SIMBODY = ("Simbody.h", "SimTKcommon", "SimTKmath", "simbody/", "SimTKsimbody")
 
 # engine/<dir>: the engine directories it must not include.
 FORBIDDEN = {
-    "util": "io model scale parsing friction report sim task learn problem design deploy scene bench edit",
-    "model": "io scale parsing friction report sim task learn problem design deploy scene bench edit",
-    "friction": "io scale parsing report sim task learn problem design deploy scene bench edit",
-    "io": "scale parsing report sim task learn problem design deploy scene bench edit",
-    "scale": "parsing report sim task learn problem design deploy scene bench edit",
-    "parsing": "report sim task learn problem design deploy scene bench edit",
-    "sim": "task learn problem design deploy scene bench edit",
-    "task": "learn problem design deploy scene bench edit",
-    "learn": "problem design deploy scene bench edit",
-    "problem": "design deploy scene bench edit",
-    "design": "deploy scene bench edit",
+    "util": "io model scale parsing friction report sim task learn problem design study deploy scene bench edit",
+    "model": "io scale parsing friction report sim task learn problem design study deploy scene bench edit",
+    "friction": "io scale parsing report sim task learn problem design study deploy scene bench edit",
+    "io": "scale parsing report sim task learn problem design study deploy scene bench edit",
+    "scale": "parsing report sim task learn problem design study deploy scene bench edit",
+    "parsing": "report sim task learn problem design study deploy scene bench edit",
+    "sim": "task learn problem design study deploy scene bench edit",
+    "task": "learn problem design study deploy scene bench edit",
+    "learn": "problem design study deploy scene bench edit",
+    "problem": "design study deploy scene bench edit",
+    "design": "study deploy scene bench edit",
+    "study": "deploy scene bench edit",
 }
 
 

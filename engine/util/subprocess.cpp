@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,13 +23,14 @@ void close_fd(int& fd) {
 }  // namespace
 
 SubprocessResult run_subprocess(const std::string& command_line, const std::string& input, double timeout_s,
-                                size_t max_output, const std::string& cwd) {
+                                size_t max_output, const std::string& cwd, bool die_with_parent) {
   SubprocessResult r;
   int in[2], out[2], err[2];
   if (::pipe2(in, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0) {
     r.error = std::string("pipe: ") + std::strerror(errno);
     return r;
   }
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     r.error = std::string("fork: ") + std::strerror(errno);
@@ -36,6 +38,10 @@ SubprocessResult run_subprocess(const std::string& command_line, const std::stri
   }
   if (pid == 0) {  // child: its own process group, so a timeout kills its children too
     ::setpgid(0, 0);
+    if (die_with_parent) {
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) _exit(127);  // the parent already died
+    }
     ::dup2(in[0], 0);
     ::dup2(out[1], 1);
     ::dup2(err[1], 2);

@@ -2,7 +2,9 @@
 // `input` on its stdin (then closed), at most `max_output` bytes of stdout
 // kept, killed (its whole process group) after `timeout_s` seconds. stderr
 // is kept too (at most max_output bytes) for error messages. The child runs
-// in `cwd` (when not empty) with the parent's environment.
+// in `cwd` (when not empty) with the parent's environment. With
+// `die_with_parent` the child is killed (SIGKILL) when the calling thread
+// exits, the parent killed included: no orphan outlives a killed caller.
 #pragma once
 
 #include <string>
@@ -19,6 +21,7 @@ struct SubprocessResult {
 };
 
 SubprocessResult run_subprocess(const std::string& command_line, const std::string& input, double timeout_s,
-                                size_t max_output = 1 << 20, const std::string& cwd = "");
+                                size_t max_output = 1 << 20, const std::string& cwd = "",
+                                bool die_with_parent = false);
 
 }  // namespace squama

@@ -1,0 +1,75 @@
+// `squama batch SWEEP.toml --out DIR [--resume] [--jobs N]`: a study of
+// projects x methods x seeds (engine/study/), its runs in parallel as child
+// processes, then summary.csv, summary.md, curves.csv and significance.md.
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "app/commands.h"
+#include "engine/parsing/sweep_reader.h"
+#include "engine/study/batch_runner.h"
+#include "engine/study/batch_summary.h"
+#include "engine/util/atomic_file.h"
+#include "engine/util/user_error.h"
+
+namespace squama::app {
+
+namespace fs = std::filesystem;
+
+void add_batch_command(CLI::App& app) {
+  struct Options {
+    std::string sweep, out;
+    bool resume = false;
+    int jobs = 0;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "batch", "Run a study: projects x methods x seeds of design or codesign, then its summary and statistics");
+  cmd->add_option("sweep", o->sweep, "Sweep TOML file (format: projects/sweeps/README.md)")->required();
+  cmd->add_option("--out", o->out, "Output directory (runs/ and the summary files)")->transform(output_path())->required();
+  cmd->add_flag("--resume", o->resume, "Continue a killed batch: finished runs are kept, partial ones resume");
+  cmd->add_option("--jobs", o->jobs, "Runs at once (default: the cores)")->check(CLI::NonNegativeNumber);
+  cmd->callback([o] {
+    const Sweep sweep = read_sweep(o->sweep);
+    const std::vector<BatchRun> runs = plan_batch(sweep, o->out);
+    const fs::path out(o->out), record = out / "sweep.toml";
+    const std::string text = read_file(o->sweep);
+    std::error_code ec;
+    if (fs::exists(record, ec)) {
+      if (!o->resume)
+        throw UserError(fmt::format("{}: holds a batch already (sweep.toml); --resume continues it, or give a new --out",
+                                    o->out));
+      if (read_file(record) != text)
+        throw UserError(fmt::format("{}: differs from the sweep this batch started with ({}); resume with the same "
+                                    "sweep file, or give a new --out",
+                                    o->sweep, record.string()));
+    } else {
+      if (fs::exists(out, ec) && !(fs::is_directory(out, ec) && fs::is_empty(out, ec)))
+        throw UserError(fmt::format("{}: exists and is not an empty directory; give a new --out", o->out));
+      write_file_atomic(record, text);
+    }
+    BatchOptions b;
+    b.squama_binary = fs::read_symlink("/proc/self/exe").string();
+    b.jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    b.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+    fmt::print(stderr, "batch {}: {} runs of squama {} ({} projects x {} methods x {} seeds), {} at once, into {}\n",
+               sweep.name, runs.size(), sweep.command, sweep.projects.size(), sweep.methods.size(),
+               sweep.seeds.size(), b.jobs, o->out);
+    const std::vector<RunOutcome> outcomes = run_batch(sweep, runs, b);
+    const std::vector<RunResult> results = collect_results(sweep, runs);
+    write_batch_summary(sweep, results, o->out);
+    fmt::print("{}", summary_markdown(sweep, results));
+    fmt::print("\nwrote {}/summary.csv, summary.md, curves.csv, significance.md\n", o->out);
+    std::string failed;
+    for (size_t i = 0; i < runs.size(); ++i)
+      if (outcomes[i].exit_code != 0)
+        failed += fmt::format("\n  {} {} seed {}: exit {} (log: {})", runs[i].project_name, runs[i].method,
+                              runs[i].seed, outcomes[i].exit_code, runs[i].log);
+    if (!failed.empty())
+      throw UserError(fmt::format("{}: some runs failed; the summary covers the rest:{}", o->sweep, failed));
+  });
+}
+
+}  // namespace squama::app
