@@ -25,12 +25,18 @@ void add_batch_command(CLI::App& app) {
     int jobs = 0;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand(
-      "batch", "Run a study: projects x methods x seeds of design or codesign, then its summary and statistics");
-  cmd->add_option("sweep", o->sweep, "Sweep TOML file (format: projects/sweeps/README.md)")->required();
-  cmd->add_option("--out", o->out, "Output directory (runs/ and the summary files)")->transform(output_path())->required();
-  cmd->add_flag("--resume", o->resume, "Continue a killed batch: finished runs are kept, partial ones resume");
-  cmd->add_option("--jobs", o->jobs, "Runs at once (default: the cores)")->check(CLI::NonNegativeNumber);
+  CLI::App* cmd = app.add_subcommand("batch",
+                                     "Run a study: projects x methods x seeds of design or "
+                                     "codesign, then its summary and statistics");
+  cmd->add_option("sweep", o->sweep, "Sweep TOML file (format: projects/sweeps/README.md)")
+      ->required();
+  cmd->add_option("--out", o->out, "Output directory (runs/ and the summary files)")
+      ->transform(output_path())
+      ->required();
+  cmd->add_flag("--resume", o->resume,
+                "Continue a killed batch: finished runs are kept, partial ones resume");
+  cmd->add_option("--jobs", o->jobs, "Runs at once (default: the cores)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([o] {
     const Sweep sweep = read_sweep(o->sweep);
     const std::vector<BatchRun> runs = plan_batch(sweep, o->out);
@@ -39,22 +45,28 @@ void add_batch_command(CLI::App& app) {
     std::error_code ec;
     if (fs::exists(record, ec)) {
       if (!o->resume)
-        throw UserError(fmt::format("{}: holds a batch already (sweep.toml); --resume continues it, or give a new --out",
-                                    o->out));
+        throw UserError(fmt::format(
+            "{}: holds a batch already (sweep.toml); --resume continues it, or give a new --out",
+            o->out));
       if (read_file(record) != text)
-        throw UserError(fmt::format("{}: differs from the sweep this batch started with ({}); resume with the same "
-                                    "sweep file, or give a new --out",
-                                    o->sweep, record.string()));
+        throw UserError(fmt::format(
+            "{}: differs from the sweep this batch started with ({}); resume with the same "
+            "sweep file, or give a new --out",
+            o->sweep, record.string()));
     } else {
       if (fs::exists(out, ec) && !(fs::is_directory(out, ec) && fs::is_empty(out, ec)))
-        throw UserError(fmt::format("{}: exists and is not an empty directory; give a new --out", o->out));
+        throw UserError(
+            fmt::format("{}: exists and is not an empty directory; give a new --out", o->out));
       write_file_atomic(record, text);
     }
     BatchOptions b;
     b.squama_binary = fs::read_symlink("/proc/self/exe").string();
-    b.jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    b.jobs =
+        o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     b.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
-    fmt::print(stderr, "batch {}: {} runs of squama {} ({} projects x {} methods x {} seeds), {} at once, into {}\n",
+    fmt::print(stderr,
+               "batch {}: {} runs of squama {} ({} projects x {} methods x {} seeds), {} at once, "
+               "into {}\n",
                sweep.name, runs.size(), sweep.command, sweep.projects.size(), sweep.methods.size(),
                sweep.seeds.size(), b.jobs, o->out);
     const std::vector<RunOutcome> outcomes = run_batch(sweep, runs, b);
@@ -65,10 +77,11 @@ void add_batch_command(CLI::App& app) {
     std::string failed;
     for (size_t i = 0; i < runs.size(); ++i)
       if (outcomes[i].exit_code != 0)
-        failed += fmt::format("\n  {} {} seed {}: exit {} (log: {})", runs[i].project_name, runs[i].method,
-                              runs[i].seed, outcomes[i].exit_code, runs[i].log);
+        failed += fmt::format("\n  {} {} seed {}: exit {} (log: {})", runs[i].project_name,
+                              runs[i].method, runs[i].seed, outcomes[i].exit_code, runs[i].log);
     if (!failed.empty())
-      throw UserError(fmt::format("{}: some runs failed; the summary covers the rest:{}", o->sweep, failed));
+      throw UserError(
+          fmt::format("{}: some runs failed; the summary covers the rest:{}", o->sweep, failed));
   });
 }
 

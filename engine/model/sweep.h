@@ -25,8 +25,8 @@ struct SweepValue {
 using SweepSettings = std::vector<std::pair<std::string, SweepValue>>;
 
 struct SweepOverride {
-  std::string method;   // empty: every method
-  std::string project;  // empty: every project (else a path as resolved in Sweep::projects)
+  std::string method;     // empty: every method
+  std::string project;    // empty: every project (else a path as resolved in Sweep::projects)
   SweepSettings options;  // command-line options ("designs" is --designs)
   SweepSettings set;      // project settings by dotted key ("optimizer.trust_region.side_init_deg")
   int line = 0;
@@ -35,15 +35,18 @@ struct SweepOverride {
 struct Sweep {
   std::string file;  // the sweep file, for messages
   std::string name;
-  std::string command;                // "design" or "codesign"
-  std::vector<std::string> projects;  // paths, relative ones resolved against the sweep file's folder
+  std::string command;  // "design" or "codesign"
+  std::vector<std::string>
+      projects;  // paths, relative ones resolved against the sweep file's folder
   std::vector<std::string> methods;
   std::vector<std::uint64_t> seeds;
   std::string default_method;  // significance.md compares it with every other method
-  std::string metric;          // the final metric: a key of eval.json (codesign) or best_design.json (design)
-  std::string curve;           // design_history.csv column plotted against control steps
-  double fraction_of_best = 0.9;  // summary.md: control steps until the curve reaches this fraction of the best
-  SweepSettings options;           // for every run
+  std::string
+      metric;  // the final metric: a key of eval.json (codesign) or best_design.json (design)
+  std::string curve;  // design_history.csv column plotted against control steps
+  double fraction_of_best =
+      0.9;  // summary.md: control steps until the curve reaches this fraction of the best
+  SweepSettings options;  // for every run
   std::vector<SweepOverride> overrides;
   int line_methods = 0;
 };

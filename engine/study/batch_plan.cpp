@@ -37,17 +37,20 @@ std::vector<BatchRun> plan_batch(const Sweep& s, const std::string& out_dir) {
       bool known = false;
       for (const std::string& d : design_methods()) known = known || d == m;
       if (!known)
-        throw_user_error(s.file, s.line_methods, "batch.methods",
-                         fmt::format("'{}' is not a design method{} (command = \"design\" takes {})", m,
-                                     did_you_mean(m, design_methods()), quoted_list(design_methods())));
+        throw_user_error(
+            s.file, s.line_methods, "batch.methods",
+            fmt::format("'{}' is not a design method{} (command = \"design\" takes {})", m,
+                        did_you_mean(m, design_methods()), quoted_list(design_methods())));
     }
   std::map<std::string, std::string> stems;
   std::vector<BatchRun> runs;
   for (const std::string& project : s.projects) {
     const std::string stem = fs::path(project).stem().string();
     if (auto [it, fresh] = stems.emplace(stem, project); !fresh)
-      throw UserError(fmt::format("{}: batch.projects: '{}' and '{}' share the file name '{}'; their runs would "
-                                  "share a folder", s.file, it->second, project, stem));
+      throw UserError(fmt::format(
+          "{}: batch.projects: '{}' and '{}' share the file name '{}'; their runs would "
+          "share a folder",
+          s.file, it->second, project, stem));
     for (const std::string& method : s.methods)
       for (std::uint64_t seed : s.seeds) {
         BatchRun r;
@@ -55,14 +58,19 @@ std::vector<BatchRun> plan_batch(const Sweep& s, const std::string& out_dir) {
         r.project_name = stem;
         r.method = method;
         r.seed = seed;
-        const fs::path base = fs::path(out_dir) / "runs" / stem / fmt::format("{}_s{}", method, seed);
+        const fs::path base =
+            fs::path(out_dir) / "runs" / stem / fmt::format("{}_s{}", method, seed);
         r.dir = base.string();
         r.log = base.string() + ".log";
         r.input_project = project;
-        for (const auto& [name, value] : s.options) r.arguments.push_back(option_arguments(name, value));
+        for (const auto& [name, value] : s.options)
+          r.arguments.push_back(option_arguments(name, value));
         for (const SweepOverride& o : s.overrides) {
-          if ((!o.method.empty() && o.method != method) || (!o.project.empty() && o.project != project)) continue;
-          for (const auto& [name, value] : o.options) r.arguments.push_back(option_arguments(name, value));
+          if ((!o.method.empty() && o.method != method) ||
+              (!o.project.empty() && o.project != project))
+            continue;
+          for (const auto& [name, value] : o.options)
+            r.arguments.push_back(option_arguments(name, value));
           r.set.insert(r.set.end(), o.set.begin(), o.set.end());
         }
         // One simulation thread per run unless the sweep says otherwise: batch runs
@@ -82,16 +90,20 @@ RunState run_state(const BatchRun& r) {
   const fs::path manifest = fs::path(r.dir) / "run.json";
   if (fs::is_regular_file(manifest, ec)) {
     try {
-      if (nlohmann::json::parse(read_file(manifest)).value("finished", false)) return RunState::finished;
+      if (nlohmann::json::parse(read_file(manifest)).value("finished", false))
+        return RunState::finished;
     } catch (const std::exception&) {
     }
   }
-  return fs::is_regular_file(fs::path(r.dir) / "checkpoint.json", ec) ? RunState::partial : RunState::pending;
+  return fs::is_regular_file(fs::path(r.dir) / "checkpoint.json", ec) ? RunState::partial
+                                                                      : RunState::pending;
 }
 
-std::string run_command_line(const Sweep& s, const BatchRun& r, const std::string& squama, bool resume) {
-  std::string cmd = fmt::format("exec {} {} {} --method {} --seed {} --out {}", shell_quoted(squama), s.command,
-                                shell_quoted(r.input_project), shell_quoted(r.method), r.seed, shell_quoted(r.dir));
+std::string run_command_line(const Sweep& s, const BatchRun& r, const std::string& squama,
+                             bool resume) {
+  std::string cmd = fmt::format("exec {} {} {} --method {} --seed {} --out {}",
+                                shell_quoted(squama), s.command, shell_quoted(r.input_project),
+                                shell_quoted(r.method), r.seed, shell_quoted(r.dir));
   for (const std::string& a : r.arguments)
     if (!a.empty()) cmd += " " + a;
   if (resume) cmd += " --resume";

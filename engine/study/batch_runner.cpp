@@ -17,16 +17,21 @@ namespace squama {
 
 namespace fs = std::filesystem;
 
-std::string batch_progress_line(int done, int running, int left, int jobs, double mean_run_seconds) {
-  std::string line = fmt::format("{}/{} done, {} running, {} left", done, done + running + left, running, left);
+std::string batch_progress_line(int done, int running, int left, int jobs,
+                                double mean_run_seconds) {
+  std::string line =
+      fmt::format("{}/{} done, {} running, {} left", done, done + running + left, running, left);
   if (mean_run_seconds > 0.0 && running + left > 0) {
-    const double eta = mean_run_seconds * std::ceil(static_cast<double>(running + left) / std::max(1, jobs));
-    line += eta < 90 ? fmt::format("; ETA {:.0f} s", eta) : fmt::format("; ETA {:.0f} min", eta / 60.0);
+    const double eta =
+        mean_run_seconds * std::ceil(static_cast<double>(running + left) / std::max(1, jobs));
+    line +=
+        eta < 90 ? fmt::format("; ETA {:.0f} s", eta) : fmt::format("; ETA {:.0f} min", eta / 60.0);
   }
   return line;
 }
 
-std::vector<RunOutcome> run_batch(const Sweep& sweep, const std::vector<BatchRun>& runs, const BatchOptions& o) {
+std::vector<RunOutcome> run_batch(const Sweep& sweep, const std::vector<BatchRun>& runs,
+                                  const BatchOptions& o) {
   std::vector<RunOutcome> out(runs.size());
   std::vector<size_t> todo;
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -42,14 +47,15 @@ std::vector<RunOutcome> run_batch(const Sweep& sweep, const std::vector<BatchRun
     todo.push_back(i);
   }
   std::mutex mu;
-  int done = static_cast<int>(runs.size() - todo.size()), running = 0, left = static_cast<int>(todo.size());
+  int done = static_cast<int>(runs.size() - todo.size()), running = 0,
+      left = static_cast<int>(todo.size());
   double finished_seconds = 0.0;
   int finished_here = 0;
   auto report = [&](const std::string& what) {
     if (!o.progress) return;
     const double mean = finished_here > 0 ? finished_seconds / finished_here : 0.0;
-    o.progress(fmt::format("batch {}: {} ({})", sweep.name, batch_progress_line(done, running, left, o.jobs, mean),
-                           what));
+    o.progress(fmt::format("batch {}: {} ({})", sweep.name,
+                           batch_progress_line(done, running, left, o.jobs, mean), what));
   };
   if (o.progress) report(todo.empty() ? "every run already finished" : "starting");
   std::atomic<size_t> next{0};
@@ -62,13 +68,15 @@ std::vector<RunOutcome> run_batch(const Sweep& sweep, const std::vector<BatchRun
         std::lock_guard<std::mutex> lock(mu);
         --left;
         ++running;
-        report(fmt::format("{} {} {} seed {}", resume ? "resuming" : "started", r.project_name, r.method, r.seed));
+        report(fmt::format("{} {} {} seed {}", resume ? "resuming" : "started", r.project_name,
+                           r.method, r.seed));
       }
       const auto t0 = std::chrono::steady_clock::now();
-      const SubprocessResult p = run_subprocess(run_command_line(sweep, r, o.squama_binary, resume), "", 1e9,
-                                                1 << 16, "", /*die_with_parent=*/true);
+      const SubprocessResult p = run_subprocess(run_command_line(sweep, r, o.squama_binary, resume),
+                                                "", 1e9, 1 << 16, "", /*die_with_parent=*/true);
       std::lock_guard<std::mutex> lock(mu);
-      out[i].wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      out[i].wall_seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       out[i].exit_code = p.exit_code != 0 ? p.exit_code : (p.signal != 0 ? 128 + p.signal : 0);
       if (!p.error.empty()) out[i].exit_code = 127;
       --running;
@@ -77,9 +85,11 @@ std::vector<RunOutcome> run_batch(const Sweep& sweep, const std::vector<BatchRun
         ++finished_here;
         finished_seconds += out[i].wall_seconds;
       }
-      report(fmt::format("{} {} {} seed {} in {:.0f} s", out[i].exit_code == 0 ? "finished" : "FAILED",
-                         r.project_name, r.method, r.seed, out[i].wall_seconds) +
-             (out[i].exit_code == 0 ? "" : fmt::format(" (exit {}; see {})", out[i].exit_code, r.log)));
+      report(fmt::format("{} {} {} seed {} in {:.0f} s",
+                         out[i].exit_code == 0 ? "finished" : "FAILED", r.project_name, r.method,
+                         r.seed, out[i].wall_seconds) +
+             (out[i].exit_code == 0 ? ""
+                                    : fmt::format(" (exit {}; see {})", out[i].exit_code, r.log)));
     }
   };
   std::vector<std::thread> pool;

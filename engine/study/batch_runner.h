@@ -25,7 +25,8 @@ struct RunOutcome {
 
 // Writes project copies for runs with `set`, then runs what is not finished.
 // Outcomes follow `runs`. A run that fails does not stop the others.
-std::vector<RunOutcome> run_batch(const Sweep& sweep, const std::vector<BatchRun>& runs, const BatchOptions& options);
+std::vector<RunOutcome> run_batch(const Sweep& sweep, const std::vector<BatchRun>& runs,
+                                  const BatchOptions& options);
 
 // "12/18 done, 2 running, 4 left; ETA 9 min" (ETA from the mean wall time of
 // the runs finished so far in this invocation; "" before the first).

@@ -34,14 +34,17 @@ double number_or_nan(const nlohmann::json& j, const std::string& key) {
   return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : kNaN;
 }
 
-std::string cell(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string(); }
+std::string cell(double v) {
+  return std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string();
+}
 
 // Finished runs' final metrics for one project and method, in seed order.
 std::vector<double> finals(const std::vector<RunResult>& results, const std::string& project,
                            const std::string& method) {
   std::vector<double> v;
   for (const RunResult& r : results)
-    if (r.finished && r.run->project == project && r.run->method == method && std::isfinite(r.metric))
+    if (r.finished && r.run->project == project && r.run->method == method &&
+        std::isfinite(r.metric))
       v.push_back(r.metric);
   return v;
 }
@@ -58,7 +61,9 @@ std::string project_name(const std::vector<RunResult>& results, const std::strin
   return project;
 }
 
-std::string p_text(double p) { return p < 0.001 ? "< 0.001" : fmt::format("{:.3f}", p); }
+std::string p_text(double p) {
+  return p < 0.001 ? "< 0.001" : fmt::format("{:.3f}", p);
+}
 
 }  // namespace
 
@@ -76,7 +81,8 @@ std::vector<RunResult> collect_results(const Sweep& s, const std::vector<BatchRu
       r.eval_control_steps = std::max(0LL, manifest.value("eval_control_steps", 0LL));
       r.wall_seconds = manifest.value("wall_seconds", 0.0);
     }
-    const nlohmann::json final = json_or_null(dir / (s.command == "codesign" ? "eval.json" : "best_design.json"));
+    const nlohmann::json final =
+        json_or_null(dir / (s.command == "codesign" ? "eval.json" : "best_design.json"));
     r.metric = number_or_nan(final, s.metric);
     if (!final.is_object()) r.finished = false;
     std::error_code ec;
@@ -86,7 +92,8 @@ std::vector<RunResult> collect_results(const Sweep& s, const std::vector<BatchRu
         const int steps = t.column("control_steps"), y = t.column(s.curve);
         if (steps >= 0 && y >= 0)
           for (const auto& row : t.rows) {
-            r.curve_steps.push_back(std::isfinite(row[steps]) ? static_cast<long long>(row[steps]) : 0);
+            r.curve_steps.push_back(std::isfinite(row[steps]) ? static_cast<long long>(row[steps])
+                                                              : 0);
             r.curve.push_back(row[y]);
           }
       } catch (const std::exception&) {
@@ -97,7 +104,8 @@ std::vector<RunResult> collect_results(const Sweep& s, const std::vector<BatchRu
   return out;
 }
 
-MeanCurve mean_curve(const std::vector<RunResult>& results, const std::string& project, const std::string& method) {
+MeanCurve mean_curve(const std::vector<RunResult>& results, const std::string& project,
+                     const std::string& method) {
   MeanCurve c;
   std::vector<const RunResult*> seeds;
   for (const RunResult& r : results)
@@ -110,7 +118,8 @@ MeanCurve mean_curve(const std::vector<RunResult>& results, const std::string& p
     for (const RunResult* r : seeds)
       if (k < r->curve.size() && std::isfinite(r->curve[k])) {
         v.push_back(r->curve[k]);
-        steps = std::max(steps, r->curve_steps[k]);  // the same in every seed: the budget is deterministic
+        steps = std::max(steps,
+                         r->curve_steps[k]);  // the same in every seed: the budget is deterministic
       }
     if (v.empty()) continue;
     c.steps.push_back(steps);
@@ -122,22 +131,25 @@ MeanCurve mean_curve(const std::vector<RunResult>& results, const std::string& p
 }
 
 std::string summary_csv(const Sweep& s, const std::vector<RunResult>& results) {
-  std::string out = fmt::format("project,method,seed,finished,{},control_steps,eval_control_steps,wall_seconds,dir\n",
-                                s.metric);
+  std::string out = fmt::format(
+      "project,method,seed,finished,{},control_steps,eval_control_steps,wall_seconds,dir\n",
+      s.metric);
   for (const RunResult& r : results)
-    out += fmt::format("{},{},{},{},{},{},{},{:.1f},{}\n", r.run->project_name, r.run->method, r.run->seed,
-                       r.finished ? 1 : 0, cell(r.metric), r.control_steps, r.eval_control_steps, r.wall_seconds,
-                       r.run->dir);
+    out += fmt::format("{},{},{},{},{},{},{},{:.1f},{}\n", r.run->project_name, r.run->method,
+                       r.run->seed, r.finished ? 1 : 0, cell(r.metric), r.control_steps,
+                       r.eval_control_steps, r.wall_seconds, r.run->dir);
   return out;
 }
 
 std::string summary_markdown(const Sweep& s, const std::vector<RunResult>& results) {
-  std::string out = fmt::format("# Batch {}: {} runs of `squama {}`\n\n", s.name, results.size(), s.command);
+  std::string out =
+      fmt::format("# Batch {}: {} runs of `squama {}`\n\n", s.name, results.size(), s.command);
   int finished = 0;
   for (const RunResult& r : results) finished += r.finished ? 1 : 0;
-  out += fmt::format("Final metric `{}` (higher is better); curve `{}` against control steps. {} of {} runs "
-                     "finished.\n",
-                     s.metric, s.curve, finished, results.size());
+  out += fmt::format(
+      "Final metric `{}` (higher is better); curve `{}` against control steps. {} of {} runs "
+      "finished.\n",
+      s.metric, s.curve, finished, results.size());
   for (const std::string& project : s.projects) {
     double best = -std::numeric_limits<double>::infinity();
     std::string best_method;
@@ -148,15 +160,18 @@ std::string summary_markdown(const Sweep& s, const std::vector<RunResult>& resul
     // A fraction of the best is a target only for a positive best (a rotation, a speed).
     const double target = best > 0 ? s.fraction_of_best * best : kNaN;
     out += fmt::format("\n## {}\n\n", project_name(results, project));
-    out += fmt::format("| method | runs | {} (mean ± std) | min | max | control steps per run | control steps until "
-                       "the mean `{}` reaches {:.0f}% of the best mean final {} |\n",
-                       s.metric, s.curve, 100 * s.fraction_of_best, s.metric);
+    out += fmt::format(
+        "| method | runs | {} (mean ± std) | min | max | control steps per run | control steps "
+        "until "
+        "the mean `{}` reaches {:.0f}% of the best mean final {} |\n",
+        s.metric, s.curve, 100 * s.fraction_of_best, s.metric);
     out += "| --- | --- | --- | --- | --- | --- | --- |\n";
     for (const std::string& m : s.methods) {
       const std::vector<double> v = finals(results, project, m);
       long long budget = 0;
       for (const RunResult& r : results)
-        if (r.finished && r.run->project == project && r.run->method == m) budget = std::max(budget, r.control_steps);
+        if (r.finished && r.run->project == project && r.run->method == m)
+          budget = std::max(budget, r.control_steps);
       std::string reach = std::isfinite(target) ? "not reached" : "n/a (best mean <= 0)";
       if (std::isfinite(target)) {
         const MeanCurve c = mean_curve(results, project, m);
@@ -171,41 +186,51 @@ std::string summary_markdown(const Sweep& s, const std::vector<RunResult>& resul
         continue;
       }
       out += fmt::format("| {}{} | {} | {:.4g} ± {:.3g} | {:.4g} | {:.4g} | {} | {} |\n", m,
-                         m == best_method && best > 0 ? " (best)" : "", v.size(), mean_of(v), sample_std(v),
-                         *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
-                         steps_text(budget), reach);
+                         m == best_method && best > 0 ? " (best)" : "", v.size(), mean_of(v),
+                         sample_std(v), *std::min_element(v.begin(), v.end()),
+                         *std::max_element(v.begin(), v.end()), steps_text(budget), reach);
     }
   }
   return out;
 }
 
 std::string curves_csv(const Sweep& s, const std::vector<RunResult>& results) {
-  std::string out = fmt::format("project,method,round,control_steps,{0}_mean,{0}_std,seeds\n", s.curve);
+  std::string out =
+      fmt::format("project,method,round,control_steps,{0}_mean,{0}_std,seeds\n", s.curve);
   for (const std::string& project : s.projects)
     for (const std::string& m : s.methods) {
       const MeanCurve c = mean_curve(results, project, m);
       for (size_t k = 0; k < c.mean.size(); ++k)
-        out += fmt::format("{},{},{},{},{},{},{}\n", project_name(results, project), m, k, c.steps[k],
-                           cell(c.mean[k]), cell(c.std[k]), c.n[k]);
+        out += fmt::format("{},{},{},{},{},{},{}\n", project_name(results, project), m, k,
+                           c.steps[k], cell(c.mean[k]), cell(c.std[k]), c.n[k]);
     }
   return out;
 }
 
 std::string significance_markdown(const Sweep& s, const std::vector<RunResult>& results) {
-  std::string out = fmt::format("# Batch {}: `{}` against every other method\n\n", s.name, s.default_method);
+  std::string out =
+      fmt::format("# Batch {}: `{}` against every other method\n\n", s.name, s.default_method);
   out += fmt::format(
-      "Final `{}` per run; two-sided tests. Welch's t-test does not assume equal variances; Hedges' g is the "
-      "mean difference over the pooled standard deviation, corrected for small samples. The Mann-Whitney U test "
-      "is exact (every assignment of the pooled values to the two groups); its rank-biserial r is +1 when every "
-      "run of `{}` beats every run of the other method. **With n runs per method the exact test cannot give a "
-      "p-value below its floor (0.1 for 3 against 3):** at these sample sizes a large effect is evidence, a "
-      "p-value above 0.05 is not evidence of no difference, and nothing here is corrected for multiple "
+      "Final `{}` per run; two-sided tests. Welch's t-test does not assume equal variances; "
+      "Hedges' g is the "
+      "mean difference over the pooled standard deviation, corrected for small samples. The "
+      "Mann-Whitney U test "
+      "is exact (every assignment of the pooled values to the two groups); its rank-biserial r is "
+      "+1 when every "
+      "run of `{}` beats every run of the other method. **With n runs per method the exact test "
+      "cannot give a "
+      "p-value below its floor (0.1 for 3 against 3):** at these sample sizes a large effect is "
+      "evidence, a "
+      "p-value above 0.05 is not evidence of no difference, and nothing here is corrected for "
+      "multiple "
       "comparisons.\n",
       s.metric, s.default_method);
   for (const std::string& project : s.projects) {
     out += fmt::format("\n## {}\n\n", project_name(results, project));
-    out += "| method | n | mean | default − method | Welch t | df | p (Welch) | Hedges g | U | p (exact U) | p floor | "
-           "rank-biserial r |\n";
+    out +=
+        "| method | n | mean | default − method | Welch t | df | p (Welch) | Hedges g | U | p "
+        "(exact U) | p floor | "
+        "rank-biserial r |\n";
     out += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     const std::vector<double> a = finals(results, project, s.default_method);
     out += fmt::format("| {} (default) | {} | {} | | | | | | | | | |\n", s.default_method, a.size(),
@@ -213,24 +238,28 @@ std::string significance_markdown(const Sweep& s, const std::vector<RunResult>& 
     for (const std::string& m : s.methods) {
       if (m == s.default_method) continue;
       const std::vector<double> b = finals(results, project, m);
-      std::string row = fmt::format("| {} | {} | {} | ", m, b.size(), b.empty() ? "" : fmt::format("{:.4g}", mean_of(b)));
+      std::string row = fmt::format("| {} | {} | {} | ", m, b.size(),
+                                    b.empty() ? "" : fmt::format("{:.4g}", mean_of(b)));
       if (a.empty() || b.empty()) {
         out += row + "| | | | | | | | |\n";
         continue;
       }
       row += fmt::format("{:+.4g} | ", mean_of(a) - mean_of(b));
       const WelchTest w = welch_t_test(a, b);
-      row += w.defined ? fmt::format("{:.3g} | {:.3g} | {} | {:.3g} | ", w.t, w.df, p_text(w.p), w.hedges_g)
+      row += w.defined ? fmt::format("{:.3g} | {:.3g} | {} | {:.3g} | ", w.t, w.df, p_text(w.p),
+                                     w.hedges_g)
                        : "n/a | | | | ";
       const MannWhitneyTest u = mann_whitney_u(a, b);
-      row += fmt::format("{:g} | {} | {} | {:+.2f} |\n", u.u, p_text(u.p), p_text(u.min_p), u.rank_biserial);
+      row += fmt::format("{:g} | {} | {} | {:+.2f} |\n", u.u, p_text(u.p), p_text(u.min_p),
+                         u.rank_biserial);
       out += row;
     }
   }
   return out;
 }
 
-void write_batch_summary(const Sweep& s, const std::vector<RunResult>& results, const std::string& out_dir) {
+void write_batch_summary(const Sweep& s, const std::vector<RunResult>& results,
+                         const std::string& out_dir) {
   const fs::path dir(out_dir);
   write_file_atomic(dir / "summary.csv", summary_csv(s, results));
   write_file_atomic(dir / "summary.md", summary_markdown(s, results));

@@ -23,10 +23,10 @@ namespace squama {
 struct RunResult {
   const BatchRun* run = nullptr;
   bool finished = false;
-  double metric = 0.0;           // NaN when the run has none
-  long long control_steps = 0;   // training or simulated, as run.json counts them
+  double metric = 0.0;          // NaN when the run has none
+  long long control_steps = 0;  // training or simulated, as run.json counts them
   long long eval_control_steps = 0;
-  double wall_seconds = 0.0;     // run.json's, summed over resumptions by the run itself
+  double wall_seconds = 0.0;           // run.json's, summed over resumptions by the run itself
   std::vector<long long> curve_steps;  // design_history.csv: control_steps per round
   std::vector<double> curve;           // ... and the curve column (NaN cells kept)
 };
@@ -46,9 +46,11 @@ struct MeanCurve {
   std::vector<double> mean, std;
   std::vector<int> n;  // seeds with a value at that round
 };
-MeanCurve mean_curve(const std::vector<RunResult>& results, const std::string& project, const std::string& method);
+MeanCurve mean_curve(const std::vector<RunResult>& results, const std::string& project,
+                     const std::string& method);
 
 // Writes the four files into `out_dir` atomically.
-void write_batch_summary(const Sweep& sweep, const std::vector<RunResult>& results, const std::string& out_dir);
+void write_batch_summary(const Sweep& sweep, const std::vector<RunResult>& results,
+                         const std::string& out_dir);
 
 }  // namespace squama

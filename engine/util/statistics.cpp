@@ -54,8 +54,8 @@ double beta_fraction(double a, double b, double x) {
 double incomplete_beta(double a, double b, double x) {
   if (x <= 0.0) return 0.0;
   if (x >= 1.0) return 1.0;
-  const double front =
-      std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x));
+  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
+                                a * std::log(x) + b * std::log1p(-x));
   if (x < (a + 1.0) / (a + b + 2.0)) return front * beta_fraction(a, b, x) / a;
   return 1.0 - front * beta_fraction(b, a, 1.0 - x) / b;
 }
@@ -114,7 +114,8 @@ MannWhitneyTest mann_whitney_u(const std::vector<double>& a, const std::vector<d
   m.rank_biserial = 2.0 * m.u / static_cast<double>(na * nb) - 1.0;
   const double centre = static_cast<double>(na * nb) / 2.0;
   double combinations = 1.0;  // C(n, na)
-  for (size_t k = 1; k <= na; ++k) combinations = combinations * static_cast<double>(nb + k) / static_cast<double>(k);
+  for (size_t k = 1; k <= na; ++k)
+    combinations = combinations * static_cast<double>(nb + k) / static_cast<double>(k);
   if (combinations > 2e5) {  // large groups: the normal approximation with continuity correction
     const double sd = std::sqrt(static_cast<double>(na * nb * (n + 1)) / 12.0);
     const double z = std::max(0.0, std::abs(m.u - centre) - 0.5) / sd;

@@ -22,8 +22,9 @@ void close_fd(int& fd) {
 
 }  // namespace
 
-SubprocessResult run_subprocess(const std::string& command_line, const std::string& input, double timeout_s,
-                                size_t max_output, const std::string& cwd, bool die_with_parent) {
+SubprocessResult run_subprocess(const std::string& command_line, const std::string& input,
+                                double timeout_s, size_t max_output, const std::string& cwd,
+                                bool die_with_parent) {
   SubprocessResult r;
   int in[2], out[2], err[2];
   if (::pipe2(in, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0) {
@@ -56,7 +57,8 @@ SubprocessResult run_subprocess(const std::string& command_line, const std::stri
   int to_child = in[1], from_out = out[0], from_err = err[0];
   ::fcntl(to_child, F_SETFL, O_NONBLOCK);
   // A child that stops reading must not kill us with SIGPIPE.
-  struct sigaction ignore {}, previous {};
+  struct sigaction ignore {
+  }, previous{};
   ignore.sa_handler = SIG_IGN;
   ::sigaction(SIGPIPE, &ignore, &previous);
   size_t written = 0;
@@ -64,7 +66,8 @@ SubprocessResult run_subprocess(const std::string& command_line, const std::stri
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   char buf[65536];
   while (from_out >= 0 || from_err >= 0) {
-    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    const double left =
+        std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
     if (left <= 0) {
       r.timed_out = true;
       break;
@@ -93,7 +96,8 @@ SubprocessResult run_subprocess(const std::string& command_line, const std::stri
         if (got == 0 || errno != EAGAIN) close_fd(fd);
         continue;
       }
-      const size_t keep = std::min(static_cast<size_t>(got), max_output - std::min(max_output, sink.size()));
+      const size_t keep =
+          std::min(static_cast<size_t>(got), max_output - std::min(max_output, sink.size()));
       sink.append(buf, keep);
       if (keep < static_cast<size_t>(got) && which[k] == 1) r.output_truncated = true;
     }

@@ -12,16 +12,16 @@
 namespace squama {
 
 struct SubprocessResult {
-  int exit_code = -1;     // -1 when killed or not started
-  int signal = 0;         // the signal that ended it (0: none)
+  int exit_code = -1;  // -1 when killed or not started
+  int signal = 0;      // the signal that ended it (0: none)
   bool timed_out = false;
   bool output_truncated = false;
   std::string out, err;
-  std::string error;      // a failure to start (fork, pipe, chdir)
+  std::string error;  // a failure to start (fork, pipe, chdir)
 };
 
-SubprocessResult run_subprocess(const std::string& command_line, const std::string& input, double timeout_s,
-                                size_t max_output = 1 << 20, const std::string& cwd = "",
-                                bool die_with_parent = false);
+SubprocessResult run_subprocess(const std::string& command_line, const std::string& input,
+                                double timeout_s, size_t max_output = 1 << 20,
+                                const std::string& cwd = "", bool die_with_parent = false);
 
 }  // namespace squama
