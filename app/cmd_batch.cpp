@@ -1,6 +1,7 @@
 // `squama batch SWEEP.toml --out DIR [--resume] [--jobs N]`: a study of
 // projects x methods x seeds (engine/study/), its runs in parallel as child
-// processes, then summary.csv, summary.md, curves.csv and significance.md.
+// processes, then summary.csv, summary.md, curves.csv, curves.png and
+// significance.md.
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -8,7 +9,11 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "app/gui/image.h"
+#include "app/gui/offscreen_renderer.h"
+#include "engine/io/csv_table.h"
 #include "engine/parsing/sweep_reader.h"
+#include "engine/scene/run_scenes.h"
 #include "engine/study/batch_runner.h"
 #include "engine/study/batch_summary.h"
 #include "engine/util/atomic_file.h"
@@ -72,8 +77,19 @@ void add_batch_command(CLI::App& app) {
     const std::vector<RunOutcome> outcomes = run_batch(sweep, runs, b);
     const std::vector<RunResult> results = collect_results(sweep, runs);
     write_batch_summary(sweep, results, o->out);
+    std::string picture;
+    const CsvTable curves = read_csv((out / "curves.csv").string());
+    if (!curves.rows.empty()) {
+      // One chart per project, stacked (scene/run_scenes.h); about 650 px per chart.
+      const int n = static_cast<int>(sweep.projects.size());
+      gui::OffscreenRenderer renderer(1000, 650 + 690 * (n - 1));
+      gui::write_png(renderer.render(scene::run_curves_scene(curves, sweep.name)),
+                     out / "curves.png");
+      picture = ", curves.png";
+    }
     fmt::print("{}", summary_markdown(sweep, results));
-    fmt::print("\nwrote {}/summary.csv, summary.md, curves.csv, significance.md\n", o->out);
+    fmt::print("\nwrote {}/summary.csv, summary.md, curves.csv{}, significance.md\n", o->out,
+               picture);
     std::string failed;
     for (size_t i = 0; i < runs.size(); ++i)
       if (outcomes[i].exit_code != 0)

@@ -25,7 +25,7 @@ void poll_run(RunMonitor& m, double now, double period) {
 
 namespace {
 
-void json_section(const char* name, const RunJson& j) {
+void json_section(const char* name, const RunText& j) {
   if (j.text.empty()) return;
   if (ImGui::CollapsingHeader(name)) ImGui::TextUnformatted(j.text.c_str());
 }
@@ -44,11 +44,14 @@ void chart_tab(const char* name, const RunCsv& csv, CanvasState& canvas, Build b
 
 void run_panel(RunMonitor& m) {
   ImGui::SetNextItemWidth(-120);
-  const bool enter = ImGui::InputText("##rundir", &m.dir_input, ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool enter =
+      ImGui::InputText("##rundir", &m.dir_input, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
   if (ImGui::Button("Open run") || enter) open_run(m, m.dir_input);
   if (!m.folder) {
-    ImGui::TextDisabled("a run folder: curves.csv, design_history.csv, summary.json, eval.json, project.toml");
+    ImGui::TextDisabled(
+        "a run folder (curves.csv, design_history.csv, summary.json, eval.json, project.toml) "
+        "or a batch folder (summary.md, curves.csv, significance.md)");
     return;
   }
   poll_run(m, ImGui::GetTime());
@@ -57,11 +60,15 @@ void run_panel(RunMonitor& m) {
   for (const std::string& name : f.missing()) missing += (missing.empty() ? "" : ", ") + name;
   ImGui::TextDisabled("watching %s (%d reloads)%s%s", f.dir().c_str(), m.reloads,
                       missing.empty() ? "" : "; not there: ", missing.c_str());
-  for (const std::string& p : f.problems()) ImGui::TextColored({1.0f, 0.45f, 0.4f, 1}, "%s", p.c_str());
+  for (const std::string& p : f.problems())
+    ImGui::TextColored({1.0f, 0.45f, 0.4f, 1}, "%s", p.c_str());
   json_section("summary.json", f.summary);
   json_section("eval.json", f.eval);
+  json_section("summary.md (batch)", f.batch_summary);
+  json_section("significance.md (batch)", f.significance);
   if (ImGui::BeginTabBar("run charts")) {
-    chart_tab("curves", f.curves, m.curves_canvas, [](const CsvTable& t) { return scene::run_curves_scene(t); });
+    chart_tab("curves", f.curves, m.curves_canvas,
+              [](const CsvTable& t) { return scene::run_curves_scene(t); });
     chart_tab("design history", f.history, m.history_canvas,
               [](const CsvTable& t) { return scene::design_history_scene(t); });
     ImGui::EndTabBar();

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -45,6 +46,15 @@ int CsvTable::column(const std::string& name) const {
   return -1;
 }
 
+const std::string& CsvTable::text(int row, int c) const {
+  static const std::string none;
+  const long long key = static_cast<long long>(row) * static_cast<long long>(columns.size()) + c;
+  auto it = std::lower_bound(
+      texts.begin(), texts.end(), key,
+      [](const std::pair<long long, std::string>& e, long long k) { return e.first < k; });
+  return it != texts.end() && it->first == key ? it->second : none;
+}
+
 std::vector<double> CsvTable::values(int c) const {
   std::vector<double> v;
   v.reserve(rows.size());
@@ -80,6 +90,11 @@ CsvTable parse_csv(const std::string& text, const std::string& file) {
       if (!parse_number(cells[c], values[c])) {
         values[c] = std::numeric_limits<double>::quiet_NaN();
         t.numeric[c] = false;
+        if (!cells[c].empty())
+          t.texts.emplace_back(
+              static_cast<long long>(t.rows.size()) * static_cast<long long>(cells.size()) +
+                  static_cast<long long>(c),
+              cells[c]);
       }
     }
     t.rows.push_back(std::move(values));
@@ -89,6 +104,8 @@ CsvTable parse_csv(const std::string& text, const std::string& file) {
   return t;
 }
 
-CsvTable read_csv(const std::string& file) { return parse_csv(read_file(file), file); }
+CsvTable read_csv(const std::string& file) {
+  return parse_csv(read_file(file), file);
+}
 
 }  // namespace squama

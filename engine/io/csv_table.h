@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace squama {
@@ -15,8 +16,13 @@ struct CsvTable {
   std::vector<bool> numeric;              // per column: every cell is a number
   std::vector<int> row_lines;             // source line of each row
 
+  // The text of every cell that is not a number, keyed by row * columns + column
+  // in file order (numeric tables store nothing here).
+  std::vector<std::pair<long long, std::string>> texts;
   int column(const std::string& name) const;  // -1 if absent
   std::vector<double> values(int column) const;
+  // A non-numeric cell's text ("" for a number).
+  const std::string& text(int row, int column) const;
 };
 
 // Parses CSV text. Throws UserError (file:line) for a missing header, a row

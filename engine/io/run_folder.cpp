@@ -30,14 +30,26 @@ bool refresh_file(File& f, Load load, Clear clear) {
 
 bool refresh_csv(RunCsv& c) {
   return refresh_file(
-      c, [&](const std::string& text, const std::string& name) { c.table = parse_growing_csv(text, name); },
+      c,
+      [&](const std::string& text, const std::string& name) {
+        c.table = parse_growing_csv(text, name);
+      },
       [&] { c.table.reset(); });
 }
 
-bool refresh_json(RunJson& j) {
+bool refresh_json(RunText& j) {
   return refresh_file(
-      j, [&](const std::string& text, const std::string& name) { j.text = parse_json_text(name, text).dump(2); },
+      j,
+      [&](const std::string& text, const std::string& name) {
+        j.text = parse_json_text(name, text).dump(2);
+      },
       [&] { j.text.clear(); });
+}
+
+bool refresh_text(RunText& t) {
+  return refresh_file(
+      t, [&](const std::string& text, const std::string&) { t.text = text; },
+      [&] { t.text.clear(); });
 }
 
 }  // namespace
@@ -52,7 +64,8 @@ std::vector<int> orientation_columns(const CsvTable& t) {
   for (int c = 0; c < static_cast<int>(t.columns.size()); ++c) {
     const std::string& n = t.columns[c];
     // Link orientations: every *_deg column but the trust region's side.
-    if (n.size() > 4 && n.compare(n.size() - 4, 4, "_deg") == 0 && n != "tr_side_deg") out.push_back(c);
+    if (n.size() > 4 && n.compare(n.size() - 4, 4, "_deg") == 0 && n != "tr_side_deg")
+      out.push_back(c);
   }
   return out;
 }
@@ -62,6 +75,8 @@ RunFolder::RunFolder(fs::path dir) : dir_(std::move(dir)) {
   history.file = WatchedFile(dir_ / "design_history.csv");
   summary.file = WatchedFile(dir_ / "summary.json");
   eval.file = WatchedFile(dir_ / "eval.json");
+  batch_summary.file = WatchedFile(dir_ / "summary.md");
+  significance.file = WatchedFile(dir_ / "significance.md");
 }
 
 bool RunFolder::has_project() const {
@@ -74,6 +89,8 @@ bool RunFolder::refresh() {
   any = refresh_csv(history) || any;
   any = refresh_json(summary) || any;
   any = refresh_json(eval) || any;
+  any = refresh_text(batch_summary) || any;
+  any = refresh_text(significance) || any;
   return any;
 }
 
@@ -81,7 +98,7 @@ std::vector<std::string> RunFolder::problems() const {
   std::vector<std::string> out;
   for (const RunCsv* c : {&curves, &history})
     if (!c->error.empty()) out.push_back(c->error);
-  for (const RunJson* j : {&summary, &eval})
+  for (const RunText* j : {&summary, &eval, &batch_summary, &significance})
     if (!j->error.empty()) out.push_back(j->error);
   return out;
 }

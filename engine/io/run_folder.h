@@ -4,6 +4,7 @@
 //   curves.csv           learning curves; first column = x (control steps or iteration)
 //   design_history.csv   iteration, score, <link>_deg..., tr_side_deg (trust-region side)
 //   summary.json, eval.json
+//   summary.md, significance.md   a batch folder's reports (squama batch), shown as text
 // A file that cannot be read keeps its last good content and reports why;
 // a CSV's unfinished last line (no newline yet) is ignored.
 #pragma once
@@ -24,9 +25,9 @@ struct RunCsv {
   std::string error;  // "" = the last read succeeded
 };
 
-struct RunJson {
+struct RunText {
   WatchedFile file;
-  std::string text;   // pretty-printed
+  std::string text;  // JSON pretty-printed; Markdown as written
   std::string error;
 };
 
@@ -41,7 +42,8 @@ class RunFolder {
   bool refresh();
 
   RunCsv curves, history;
-  RunJson summary, eval;
+  RunText summary, eval;
+  RunText batch_summary, significance;  // only a batch folder has them
 
   // "name: message" for every file that failed to read.
   std::vector<std::string> problems() const;

@@ -14,6 +14,7 @@
 #include "engine/io/toml_format.h"
 #include "engine/io/toml_table.h"
 #include "engine/model/codesign_method.h"
+#include "engine/util/subprocess.h"
 #include "engine/util/user_error.h"
 
 namespace squama {
@@ -238,11 +239,6 @@ std::string project_with_settings(const std::string& project_file, const SweepSe
 
 std::string option_arguments(const std::string& name, const SweepValue& v) {
   const std::string flag = "--" + name;
-  auto quoted = [](const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-  };
   switch (v.kind) {
     case SweepValue::Kind::boolean:
       return v.boolean ? flag : "";
@@ -251,7 +247,7 @@ std::string option_arguments(const std::string& name, const SweepValue& v) {
     case SweepValue::Kind::number:
       return flag + " " + toml_number(v.number);
     case SweepValue::Kind::string:
-      return flag + " " + quoted(v.string);
+      return flag + " " + shell_quoted(v.string);
   }
   return "";
 }

@@ -30,9 +30,11 @@ void add_ticks(Scene& s, bool x_axis, const ChartAxes& a) {
     Vec2 tick_end = x_axis ? p - Vec2{0, 0.02} : p - Vec2{0.02, 0};
     s.polylines.push_back({{p, tick_end}, palette::ink, 1.0f});
     if (x_axis)
-      s.labels.push_back({p - Vec2{0, 0.06}, tick_label(v, step), palette::ink, Align::center, 13.0f});
+      s.labels.push_back(
+          {p - Vec2{0, 0.06}, tick_label(v, step), palette::ink, Align::center, 13.0f});
     else
-      s.labels.push_back({p - Vec2{0.035, 0}, tick_label(v, step), palette::ink, Align::right, 13.0f});
+      s.labels.push_back(
+          {p - Vec2{0.035, 0}, tick_label(v, step), palette::ink, Align::right, 13.0f});
   }
 }
 
@@ -43,10 +45,20 @@ ChartAxes chart_axes(const CsvTable& t, int xc, const std::vector<int>& ycs) {
   double xlo = inf, xhi = -inf, ylo = inf, yhi = -inf;
   range_of(t, xc, xlo, xhi);
   for (int c : ycs) range_of(t, c, ylo, yhi);
-  if (!std::isfinite(xlo)) xlo = 0, xhi = 1;
-  if (!std::isfinite(ylo)) ylo = 0, yhi = 1;
+  return axes_for_ranges(xlo, xhi, ylo, yhi);
+}
+
+ChartAxes axes_for_ranges(double xlo, double xhi, double ylo, double yhi) {
+  if (!std::isfinite(xlo) || !std::isfinite(xhi)) xlo = 0, xhi = 1;
+  if (!std::isfinite(ylo) || !std::isfinite(yhi)) ylo = 0, yhi = 1;
   std::vector<double> xt = nice_ticks(xlo, xhi, 6), yt = nice_ticks(ylo, yhi, 5);
   return {xt.front(), xt.back(), yt.front(), yt.back(), xt, yt};
+}
+
+void draw_chart_axes(Scene& s, const ChartAxes& a) {
+  add_ticks(s, true, a);
+  add_ticks(s, false, a);
+  s.polylines.push_back({{{0, kPlotHeight}, {0, 0}, {kPlotWidth, 0}}, palette::ink, 1.5f});
 }
 
 std::vector<int> numeric_columns_except(const CsvTable& t, int xc) {
@@ -60,15 +72,14 @@ Scene curves_scene(const CsvTable& t, int xc, const std::vector<int>& ycs, const
                    int first_colour) {
   const int n = static_cast<int>(t.columns.size());
   if (xc < 0 || xc >= n) throw UserError(t.file + ": no x column to plot");
-  if (ycs.empty()) throw UserError(t.file + ": no numeric column to plot against '" + t.columns[xc] + "'");
+  if (ycs.empty())
+    throw UserError(t.file + ": no numeric column to plot against '" + t.columns[xc] + "'");
   for (int c : ycs)
     if (c < 0 || c >= n) throw UserError(t.file + ": column index out of range");
   Scene s;
   s.title = title.empty() ? t.file : title;
   ChartAxes a = chart_axes(t, xc, ycs);
-  add_ticks(s, true, a);
-  add_ticks(s, false, a);
-  s.polylines.push_back({{{0, kPlotHeight}, {0, 0}, {kPlotWidth, 0}}, palette::ink, 1.5f});
+  draw_chart_axes(s, a);
   for (size_t i = 0; i < ycs.size(); ++i) {
     Color c = palette::series(first_colour + static_cast<int>(i));
     Polyline line{{}, c, 2.0f};
@@ -89,11 +100,14 @@ Scene curves_scene(const CsvTable& t, int xc, const std::vector<int>& ycs, const
     s.polylines.push_back({{key, key + Vec2{0.06, 0}}, c, 3.0f});
     s.labels.push_back({key + Vec2{0.08, 0}, t.columns[ycs[i]], palette::ink, Align::left, 13.0f});
   }
-  s.labels.push_back({{0.5 * kPlotWidth, -0.14}, t.columns[xc], palette::ink, Align::center, 13.0f});
-  s.labels.push_back({{0.5 * kPlotWidth, kPlotHeight + 0.07}, s.title, palette::ink, Align::center, 14.0f});
+  s.labels.push_back(
+      {{0.5 * kPlotWidth, -0.14}, t.columns[xc], palette::ink, Align::center, 13.0f});
+  s.labels.push_back(
+      {{0.5 * kPlotWidth, kPlotHeight + 0.07}, s.title, palette::ink, Align::center, 14.0f});
   size_t longest = 0;  // legend labels, about 0.025 chart units per character at common sizes
   for (int c : ycs) longest = std::max(longest, t.columns[c].size());
-  const double legend = ycs.size() > 1 ? std::max(0.45, 0.13 + 0.025 * static_cast<double>(longest)) : 0.08;
+  const double legend =
+      ycs.size() > 1 ? std::max(0.45, 0.13 + 0.025 * static_cast<double>(longest)) : 0.08;
   s.extent = {{-0.22, -0.2}, {kPlotWidth + legend, kPlotHeight + 0.12}};
   return s;
 }

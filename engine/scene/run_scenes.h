@@ -16,7 +16,10 @@ namespace squama::scene {
 // two charts wide when there are more than two; chart i in series colour i.
 // UserError when there is no numeric column. A method comparison's
 // best_so_far.csv (columns <method>_mean, _min, _max) is one chart instead:
-// each method's mean best-so-far score over evaluations.
+// each method's mean best-so-far score over evaluations. A batch's curves.csv
+// (squama batch: project, method, round, control_steps, <metric>_mean,
+// <metric>_std, seeds) is one chart per project, each method's mean over a
+// band of +- one std across seeds.
 Scene run_curves_scene(const CsvTable& curves, const std::string& title = "");
 // Where chart `index` of `count` sits in run_curves_scene (chart units).
 Vec2 run_curves_offset(int index, int count);

@@ -9,6 +9,7 @@
 #include "engine/io/did_you_mean.h"
 #include "engine/parsing/sweep_reader.h"
 #include "engine/util/atomic_file.h"
+#include "engine/util/subprocess.h"
 #include "engine/util/user_error.h"
 
 namespace squama {
@@ -21,12 +22,6 @@ namespace {
 const std::vector<std::string>& design_methods() {
   static const std::vector<std::string> m = {"trust_region", "bo", "random", "nlopt"};
   return m;
-}
-
-std::string shell_quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 }  // namespace
@@ -63,21 +58,31 @@ std::vector<BatchRun> plan_batch(const Sweep& s, const std::string& out_dir) {
         r.dir = base.string();
         r.log = base.string() + ".log";
         r.input_project = project;
-        for (const auto& [name, value] : s.options)
-          r.arguments.push_back(option_arguments(name, value));
+        // An override's option replaces the sweep's (a command takes each option once).
+        SweepSettings options = s.options;
+        auto put = [&options](const std::string& name, const SweepValue& value) {
+          for (auto& [n, v] : options)
+            if (n == name) {
+              v = value;
+              return;
+            }
+          options.emplace_back(name, value);
+        };
         for (const SweepOverride& o : s.overrides) {
           if ((!o.method.empty() && o.method != method) ||
               (!o.project.empty() && o.project != project))
             continue;
-          for (const auto& [name, value] : o.options)
-            r.arguments.push_back(option_arguments(name, value));
+          for (const auto& [name, value] : o.options) put(name, value);
           r.set.insert(r.set.end(), o.set.begin(), o.set.end());
         }
         // One simulation thread per run unless the sweep says otherwise: batch runs
         // --jobs runs at once, and a score does not depend on the worker count.
         bool workers = false;
-        for (const std::string& a : r.arguments) workers = workers || a.rfind("--workers ", 0) == 0;
-        if (!workers) r.arguments.push_back("--workers 1");
+        for (const auto& entry : options) workers = workers || entry.first == "workers";
+        if (!workers)
+          options.emplace_back("workers", SweepValue{SweepValue::Kind::integer, 0.0, 1, false, ""});
+        for (const auto& [name, value] : options)
+          r.arguments.push_back(option_arguments(name, value));
         if (!r.set.empty()) r.input_project = base.string() + ".toml";
         runs.push_back(std::move(r));
       }

@@ -22,6 +22,12 @@ void close_fd(int& fd) {
 
 }  // namespace
 
+std::string shell_quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
 SubprocessResult run_subprocess(const std::string& command_line, const std::string& input,
                                 double timeout_s, size_t max_output, const std::string& cwd,
                                 bool die_with_parent) {

@@ -20,6 +20,9 @@ struct SubprocessResult {
   std::string error;  // a failure to start (fork, pipe, chdir)
 };
 
+// `s` as one word for /bin/sh: in single quotes, each ' written as '\''.
+std::string shell_quoted(const std::string& s);
+
 SubprocessResult run_subprocess(const std::string& command_line, const std::string& input,
                                 double timeout_s, size_t max_output = 1 << 20,
                                 const std::string& cwd = "", bool die_with_parent = false);

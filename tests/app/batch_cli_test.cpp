@@ -5,11 +5,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
 #include "engine/io/csv_table.h"
+#include "engine/scene/palette.h"
 #include "engine/util/atomic_file.h"
+#include "png_probe.h"
 #include "test_paths.h"
 
 using squama::read_file;
@@ -54,8 +57,24 @@ TEST_CASE(
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.output, Catch::Contains("9/9 done, 0 running, 0 left"));
-  for (const char* f : {"summary.csv", "summary.md", "curves.csv", "significance.md", "sweep.toml"})
+  for (const char* f :
+       {"summary.csv", "summary.md", "curves.csv", "curves.png", "significance.md", "sweep.toml"})
     CHECK(fs::is_regular_file(out / f));
+  // The chart shows every method's band and line: the three series colours appear.
+  const squama::test::Png png = squama::test::load_png(out / "curves.png");
+  CHECK(png.width == 1000);
+  int colours_found = 0;
+  for (int i = 0; i < 3; ++i) {
+    const squama::scene::Color c = squama::scene::palette::series(i);
+    bool found = false;
+    for (int y = 0; y < png.height && !found; y += 2)
+      for (int x = 0; x < png.width && !found; x += 2) {
+        const unsigned char* p = png.at(x, y);
+        found = std::abs(p[0] - c.r) + std::abs(p[1] - c.g) + std::abs(p[2] - c.b) < 30;
+      }
+    colours_found += found;
+  }
+  CHECK(colours_found == 3);
   const squama::CsvTable t = squama::read_csv((out / "summary.csv").string());
   REQUIRE(t.rows.size() == 9);
   for (const auto& row : t.rows) CHECK(row[t.column("finished")] == 1.0);
@@ -149,6 +168,7 @@ TEST_CASE("batch cli: fig6_smoke co-designs the I robot with every method and wr
     CHECK_THAT(sig, Catch::Contains(std::string("| ") + m + " | 2 |"));
   const squama::CsvTable curves = squama::read_csv((out / "curves.csv").string());
   CHECK(curves.rows.size() >= 6 * 2);  // every method, at least two rounds
+  CHECK(fs::is_regular_file(out / "curves.png"));
   CHECK(fs::is_regular_file(
       out / "runs/robot_i_nav/command_s1/proposer/round_1.json"));  // the example proposer ran
 }

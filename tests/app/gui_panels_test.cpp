@@ -22,7 +22,10 @@ const std::string kScales = test::scales_dir();
 size_t count_near(const gui::Image& img, scene::Color c, int tolerance = 6) {
   size_t n = 0;
   for (size_t i = 0; i + 3 < img.rgba.size(); i += 4)
-    if (std::abs(img.rgba[i] - c.r) + std::abs(img.rgba[i + 1] - c.g) + std::abs(img.rgba[i + 2] - c.b) <= tolerance) ++n;
+    if (std::abs(img.rgba[i] - c.r) + std::abs(img.rgba[i + 1] - c.g) +
+            std::abs(img.rgba[i + 2] - c.b) <=
+        tolerance)
+      ++n;
   return n;
 }
 
@@ -40,7 +43,8 @@ gui::Image draw_panel(gui::OffscreenRenderer& r, Panel panel) {
 }  // namespace
 
 TEST_CASE("gui: the simulation tab plays the gait live and scrubs back") {
-  gui::Workbench wb = gui::open_workbench(test::project_path("three_link_square_rearward.toml").string(), kScales);
+  gui::Workbench wb =
+      gui::open_workbench(test::project_path("three_link_square_rearward.toml").string(), kScales);
   gui::OffscreenRenderer r(900, 600);
   r.render_ui([&] { gui::draw_workbench(wb); });
   REQUIRE(wb.simulation.run);
@@ -80,14 +84,16 @@ void write_policy(const fs::path& file, int observations, int actions, std::uint
   init_actor_critic(ac, rng);
   ObsNormalizer norm;
   norm.stats = RunningMeanStd(observations);
-  const ActionScaling scaling = joint_limit_scaling(std::vector<double>(actions, -1.0), std::vector<double>(actions, 1.0));
+  const ActionScaling scaling =
+      joint_limit_scaling(std::vector<double>(actions, -1.0), std::vector<double>(actions, 1.0));
   write_file_atomic(file, policy_json(ac, norm, scaling, nlohmann::json::array()).dump());
 }
 
 }  // namespace
 
 TEST_CASE("gui: contact mode opens in the 3D view and the top view is one click away") {
-  gui::Workbench wb = gui::open_workbench(test::project_path("three_link_square_contact.toml").string(), kScales);
+  gui::Workbench wb =
+      gui::open_workbench(test::project_path("three_link_square_contact.toml").string(), kScales);
   gui::OffscreenRenderer r(900, 600);
   gui::Image img = r.render_ui([&] { gui::draw_workbench(wb); });
   REQUIRE(wb.simulation.run);
@@ -101,9 +107,10 @@ TEST_CASE("gui: contact mode opens in the 3D view and the top view is one click 
 
 TEST_CASE("gui: point navigation runs a loaded policy live and draws the target") {
   const fs::path dir = test::temp_dir("gui_nav_policy");
-  write_policy(dir / "policy.json", 12, 2, 3);  // three links, two joints: 2*3 + 2*2 + 2 observations
-  gui::Workbench wb =
-      gui::open_workbench(test::project_path("three_link_nav.toml").string(), kScales, (dir / "policy.json").string());
+  write_policy(dir / "policy.json", 12, 2,
+               3);  // three links, two joints: 2*3 + 2*2 + 2 observations
+  gui::Workbench wb = gui::open_workbench(test::project_path("three_link_nav.toml").string(),
+                                          kScales, (dir / "policy.json").string());
   gui::OffscreenRenderer r(900, 600);
   r.render_ui([&] { gui::draw_workbench(wb); });
   REQUIRE(wb.simulation.run);
@@ -118,7 +125,8 @@ TEST_CASE("gui: point navigation runs a loaded policy live and draws the target"
   wb.simulation.policy_file = (dir / "other.json").string();
   r.render_ui([&] { gui::draw_workbench(wb); });
   CHECK_FALSE(wb.simulation.run);
-  CHECK(wb.simulation.build_error.find("other.json: the policy has 10 observations") != std::string::npos);
+  CHECK(wb.simulation.build_error.find("other.json: the policy has 10 observations") !=
+        std::string::npos);
   wb.simulation.policy_file.clear();
   r.render_ui([&] { gui::draw_workbench(wb); });
   REQUIRE(wb.simulation.run);
@@ -140,18 +148,43 @@ TEST_CASE("gui: the run monitor plots a run folder and picks up rows as they are
   CHECK(wb.run.folder->curves.table->rows.size() == 3);
 }
 
+TEST_CASE(
+    "gui: the run monitor opens a batch folder: its curves with their bands and its reports") {
+  const fs::path dir = test::temp_dir("gui_batch_monitor");
+  write_file_atomic(
+      dir / "curves.csv",
+      "project,method,round,control_steps,speed_m_s_mean,speed_m_s_std,seeds\n"
+      "robot_i_nav,trust_region,0,2048,0.01,0.005,3\nrobot_i_nav,trust_region,1,4096,0.05,0.01,3\n"
+      "robot_i_nav,fixed_rl,0,2048,0.02,0.01,3\nrobot_i_nav,fixed_rl,1,4096,0.04,0.02,3\n");
+  write_file_atomic(dir / "summary.md", "# Batch fig6\n\n| method | runs |\n");
+  write_file_atomic(dir / "significance.md",
+                    "# Batch fig6: trust_region against every other method\n");
+  gui::Workbench wb = gui::open_workbench(dir.string(), kScales);
+  REQUIRE(wb.run.folder);
+  CHECK(wb.run.folder->batch_summary.text.find("# Batch fig6") == 0);
+  CHECK(wb.run.folder->significance.text.find("against every other method") != std::string::npos);
+  gui::OffscreenRenderer r(900, 700);
+  gui::Image img = draw_panel(r, [&] { gui::run_panel(wb.run); });
+  CHECK(count_near(img, scene::palette::series(0), 30) > 100);  // trust_region's line and band
+  CHECK(count_near(img, scene::palette::series(1), 30) > 100);  // fixed_rl's
+}
+
 TEST_CASE("gui: the fabrication tab shows the generated chassis") {
-  gui::Workbench wb = gui::open_workbench(test::project_path("five_link_fab.toml").string(), kScales);
+  gui::Workbench wb =
+      gui::open_workbench(test::project_path("five_link_fab.toml").string(), kScales);
   gui::preview_project(wb.fabrication, wb.project, wb.scales);
   INFO(wb.fabrication.status);
   REQUIRE_FALSE(wb.fabrication.parts.empty());
   gui::OffscreenRenderer r(600, 400);
-  gui::Image img = draw_panel(r, [&] { gui::fabrication_panel(wb.fabrication, wb.project, wb.scales, true); });
+  gui::Image img =
+      draw_panel(r, [&] { gui::fabrication_panel(wb.fabrication, wb.project, wb.scales, true); });
   size_t chassis = 0;
   for (double k : {0.4, 0.55, 0.7, 0.85, 1.0}) {
     const scene::Color c = scene::palette::chassis;
-    chassis += count_near(img, {static_cast<std::uint8_t>(c.r * k), static_cast<std::uint8_t>(c.g * k),
-                                static_cast<std::uint8_t>(c.b * k), 255}, 25);
+    chassis += count_near(img,
+                          {static_cast<std::uint8_t>(c.r * k), static_cast<std::uint8_t>(c.g * k),
+                           static_cast<std::uint8_t>(c.b * k), 255},
+                          25);
   }
   CHECK(chassis > 500);
 }

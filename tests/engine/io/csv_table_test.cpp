@@ -26,7 +26,12 @@ TEST_CASE("csv table: a cell that is not a number reads as NaN and marks only it
   CHECK(t.numeric == std::vector<bool>{false, false});
   CHECK(std::isnan(t.rows[0][0]));
   CHECK(t.rows[0][1] == 1.0);
-  CHECK(std::isnan(t.rows[2][1]));  // "x3": trailing garbage is not a number
+  CHECK(std::isnan(t.rows[2][1]));    // "x3": trailing garbage is not a number
+  CHECK(t.text(0, 0) == "rearward");  // non-numeric cells keep their text
+  CHECK(t.text(2, 1) == "x3");
+  CHECK(t.text(0, 1) == "");  // a number has none
+  CHECK(t.text(1, 0) == "");  // nor an empty cell
+  CHECK(t.texts.size() == 3);
   const CsvTable trailing = parse_csv("a,b\n1,\n", "e.csv");  // an empty last cell still counts
   REQUIRE(trailing.rows.size() == 1);
   CHECK(std::isnan(trailing.rows[0][1]));

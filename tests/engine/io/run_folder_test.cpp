@@ -58,3 +58,17 @@ TEST_CASE("run folder: a file that appears, grows or breaks is noticed on the ne
   CHECK(f.refresh());
   CHECK(f.eval.text.empty());
 }
+
+TEST_CASE(
+    "run folder: a batch folder's summary.md and significance.md are read as text, not required") {
+  const fs::path dir = test::temp_dir("run_folder_batch");
+  RunFolder f(dir);
+  f.refresh();
+  const size_t missing = f.missing().size();
+  write_file_atomic(dir / "summary.md", "# Batch b\n");
+  write_file_atomic(dir / "significance.md", "| method | n |\n");
+  CHECK(f.refresh());
+  CHECK(f.batch_summary.text == "# Batch b\n");
+  CHECK(f.significance.text == "| method | n |\n");
+  CHECK(f.missing().size() == missing);  // a plain run folder is not expected to have them
+}

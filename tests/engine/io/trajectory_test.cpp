@@ -11,9 +11,10 @@ using namespace squama;
 
 TEST_CASE("trajectory: poses are read per link and interpolated in time") {
   Project p = test::shipped_project("three_link_square_rearward.toml");
-  std::string csv = "t,com_x,head_x,head_y,head_theta,mid_x,mid_y,mid_theta,tail_x,tail_y,tail_theta\n"
-                    "0,0,0,0,3.1,-0.1,0,0,-0.2,0,0\n"
-                    "1,0,1,2,-3.1,0.9,2,0,0.8,2,0\n";
+  std::string csv =
+      "t,com_x,head_x,head_y,head_theta,mid_x,mid_y,mid_theta,tail_x,tail_y,tail_theta\n"
+      "0,0,0,0,3.1,-0.1,0,0,-0.2,0,0\n"
+      "1,0,1,2,-3.1,0.9,2,0,0.8,2,0\n";
   Trajectory tr = trajectory_from_csv(parse_csv(csv, "trajectory.csv"), p);
   auto q = tr.at(0.5);
   CHECK(q[0].x == Approx(0.5));

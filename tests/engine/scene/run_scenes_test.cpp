@@ -58,6 +58,24 @@ TEST_CASE("run scenes: a design history stacks orientation, score and trust-regi
   CHECK_FALSE(has_label(one, "trust-region side [deg]"));
 }
 
+TEST_CASE(
+    "run scenes: a batch's curves.csv is one band chart per project, a legend entry per method") {
+  const CsvTable t = parse_csv(
+      "project,method,round,control_steps,speed_m_s_mean,speed_m_s_std,seeds\n"
+      "robot_i_nav,trust_region,0,2048,0.01,0.005,3\nrobot_i_nav,trust_region,1,4096,0.05,0.01,3\n"
+      "robot_i_nav,fixed_rl,0,2048,0.02,0.0,3\nrobot_i_nav,fixed_rl,1,4096,0.04,0.02,3\n"
+      "robot_s_nav,trust_region,0,2048,0.03,0.01,3\nrobot_s_nav,trust_region,1,4096,0.06,0.01,3\n",
+      "curves.csv");
+  REQUIRE(t.text(0, 0) == "robot_i_nav");
+  const Scene s = run_curves_scene(t, "fig6");
+  CHECK(has_label(s, "fig6: robot_i_nav: speed_m_s (mean ± std over seeds)"));
+  CHECK(has_label(s, "robot_s_nav: speed_m_s (mean ± std over seeds)"));
+  CHECK(has_label(s, "fixed_rl"));
+  CHECK(std::count_if(s.polylines.begin(), s.polylines.end(), [](const Polyline& l) {
+          return l.fill.a > 0;
+        }) == 3);  // one band segment per method and project
+}
+
 TEST_CASE("run scenes: a table with nothing to plot is a user error naming the file") {
   CHECK_THAT(
       test::error_of([] { design_history_scene(parse_csv("iteration,note\n0,x\n", "h.csv")); }),

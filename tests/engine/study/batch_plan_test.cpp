@@ -41,13 +41,14 @@ TEST_CASE("batch plan: projects x methods x seeds, each in runs/<project>/<metho
 TEST_CASE("batch plan: overrides add options and project settings to the runs they select") {
   const std::vector<BatchRun> runs =
       plan_batch(sweep("[options]\nevaluations = 10\n[[override]]\nmethod = \"bo\"\noptions = { "
-                       "batch = 4, workers = 2 }\n"
+                       "batch = 4, workers = 2, evaluations = 6 }\n"
                        "[[override]]\nproject = \"../three_link_turning.toml\"\nset = { "
                        "\"simulation.duration\" = 2.0 }\n"),
                  "/tmp/out");
   CHECK(runs[0].arguments == std::vector<std::string>{"--evaluations 10", "--workers 1"});
+  // The override's evaluations replace the sweep's in place: a command takes each option once.
   CHECK(runs[2].arguments ==
-        std::vector<std::string>{"--evaluations 10", "--batch 4", "--workers 2"});
+        std::vector<std::string>{"--evaluations 6", "--batch 4", "--workers 2"});
   CHECK(runs[0].set.empty());
   REQUIRE(runs[4].set.size() == 1);
   CHECK(runs[4].input_project == "/tmp/out/runs/three_link_turning/trust_region_s1.toml");
@@ -85,4 +86,22 @@ TEST_CASE(
   CHECK_THAT(line, Catch::Contains("--method 'trust_region' --seed 1 --out '" + r.dir +
                                    "' --workers 1 --resume"));
   CHECK_THAT(line, Catch::EndsWith(">> '" + r.log + "' 2>&1"));
+}
+
+TEST_CASE(
+    "batch plan: the shipped fig6 sweep gives every method the documented budget, each option "
+    "once") {
+  const Sweep s = read_sweep((test::project_path("sweeps") / "fig6.toml").string());
+  const std::vector<BatchRun> runs = plan_batch(s, "/tmp/fig6");
+  REQUIRE(runs.size() == 3 * 6 * 3);
+  for (const BatchRun& r : runs) {
+    INFO(r.project_name << " " << r.method);
+    const bool own_controllers = r.method == "bo_rl" || r.method == "random_rl";
+    CHECK(r.arguments == (own_controllers
+                              ? std::vector<std::string>{"--designs 8", "--ppo-iterations 7",
+                                                         "--warmup-iterations 4", "--workers 1"}
+                              : std::vector<std::string>{"--designs 20", "--ppo-iterations 2",
+                                                         "--warmup-iterations 20", "--workers 1"}));
+    CHECK(r.set.size() == (r.method == "command" ? 1u : 0u));
+  }
 }

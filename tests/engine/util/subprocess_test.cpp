@@ -65,3 +65,10 @@ TEST_CASE("subprocess: the child runs in the given directory") {
       run_subprocess("pwd", "", 10.0, 1 << 20, (dir / "nope").string());
   CHECK(missing.exit_code == 127);
 }
+
+TEST_CASE("subprocess: shell_quoted passes any text through the shell as one word") {
+  for (const std::string s : {"plain", "it's", "$HOME `id` \"x\" \\n", "a b\tc", ""}) {
+    const SubprocessResult r = run_subprocess("printf %s " + shell_quoted(s), "", 10.0);
+    CHECK(r.out == s);
+  }
+}
