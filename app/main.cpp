@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   squama::app::add_codesign_command(app);
   squama::app::add_batch_command(app);
   squama::app::add_robustness_command(app);
+  squama::app::add_grid_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
