@@ -59,8 +59,11 @@ void add_grid_command(CLI::App& app) {
     const fs::path out(o->out);
     const std::vector<double>& best = r.designs[static_cast<size_t>(std::max(0L, r.best))];
     const std::string label = objective_label(p);
+    std::vector<double> best_deg = to_degrees(best);
+    for (double& d : best_deg)
+      d = std::round(d * 1e9) / 1e9;  // grid points: 120, not 119.99999999999999
     nlohmann::json best_json = {
-        {"orientation_deg", to_degrees(best)},
+        {"orientation_deg", best_deg},
         {"orientation_rad", best},
         {"score", r.best >= 0 ? r.scores[static_cast<size_t>(r.best)] : 0.0},
         {"objective", label},
