@@ -5,15 +5,27 @@
 #include <array>
 #include <cstdio>
 
+#include "engine/util/subprocess.h"
+
 namespace squama::test {
 
 namespace fs = std::filesystem;
 
-fs::path source_dir() { return SQUAMA_SOURCE_DIR; }
-fs::path project_path(const std::string& name) { return source_dir() / "projects" / name; }
-fs::path data_path(const std::string& rel) { return source_dir() / "tests" / "data" / rel; }
-fs::path squama_binary() { return SQUAMA_BINARY; }
-std::string scales_dir() { return (source_dir() / "scales").string(); }
+fs::path source_dir() {
+  return SQUAMA_SOURCE_DIR;
+}
+fs::path project_path(const std::string& name) {
+  return source_dir() / "projects" / name;
+}
+fs::path data_path(const std::string& rel) {
+  return source_dir() / "tests" / "data" / rel;
+}
+fs::path squama_binary() {
+  return SQUAMA_BINARY;
+}
+std::string scales_dir() {
+  return (source_dir() / "scales").string();
+}
 
 fs::path temp_dir(const std::string& name) {
   fs::path p = fs::temp_directory_path() / ("squama_test_" + name);
@@ -37,6 +49,10 @@ CommandResult run_command(const std::string& command) {
   int status = ::pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+std::string shell_arg(const std::filesystem::path& path) {
+  return shell_quoted(path.string());
 }
 
 }  // namespace squama::test

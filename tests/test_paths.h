@@ -11,10 +11,11 @@ namespace squama::test {
 
 std::filesystem::path source_dir();
 std::filesystem::path project_path(const std::string& name);  // projects/<name>
-std::filesystem::path data_path(const std::string& rel);       // tests/data/<rel>
+std::filesystem::path data_path(const std::string& rel);      // tests/data/<rel>
 std::filesystem::path squama_binary();
-std::filesystem::path temp_dir(const std::string& name);       // fresh, empty
-std::string scales_dir();                                      // scales/ of the source tree
+std::filesystem::path temp_dir(const std::string& name);   // fresh, empty
+std::string scales_dir();                                  // scales/ of the source tree
+std::string shell_arg(const std::filesystem::path& path);  // one shell word, single-quoted
 
 struct CommandResult {
   int exit_code = -1;

@@ -18,13 +18,10 @@
 using squama::read_file;
 using squama::test::run_command;
 using squama::test::run_squama;
+using squama::test::shell_arg;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
 
 fs::path sweep(const std::string& name) {
   return squama::test::project_path("sweeps") / name;
@@ -53,7 +50,8 @@ TEST_CASE(
     "batch cli: spin_smoke runs 9 design searches and writes the summary a direct run agrees "
     "with") {
   const fs::path out = squama::test::temp_dir("batch_spin") / "b";
-  const auto r = run_squama("batch " + q(sweep("spin_smoke.toml")) + " --jobs 2 --out " + q(out));
+  const auto r = run_squama("batch " + shell_arg(sweep("spin_smoke.toml")) + " --jobs 2 --out " +
+                            shell_arg(out));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.output, Catch::Contains("9/9 done, 0 running, 0 left"));
@@ -80,8 +78,9 @@ TEST_CASE(
   for (const auto& row : t.rows) CHECK(row[t.column("finished")] == 1.0);
   // The batch's run is the run `squama design` makes with the same options.
   const fs::path direct = squama::test::temp_dir("batch_spin_direct");
-  REQUIRE(run_squama("design " + q(squama::test::project_path("three_link_spin.toml")) +
-                     " --method bo --seed 2 --evaluations 12 --workers 1 --out " + q(direct))
+  REQUIRE(run_squama("design " + shell_arg(squama::test::project_path("three_link_spin.toml")) +
+                     " --method bo --seed 2 --evaluations 12 --workers 1 --out " +
+                     shell_arg(direct))
               .exit_code == 0);
   CHECK(read_file(out / "runs/three_link_spin/bo_s2/best_design.json") ==
         read_file(direct / "best_design.json"));
@@ -91,13 +90,15 @@ TEST_CASE(
 TEST_CASE("batch cli: a batch killed mid-run resumes to the same per-run results") {
   const fs::path whole = squama::test::temp_dir("batch_kill_whole") / "b";
   const auto t0 = std::chrono::steady_clock::now();
-  REQUIRE(run_squama("batch " + q(sweep("spin_smoke.toml")) + " --jobs 2 --out " + q(whole))
+  REQUIRE(run_squama("batch " + shell_arg(sweep("spin_smoke.toml")) + " --jobs 2 --out " +
+                     shell_arg(whole))
               .exit_code == 0);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const fs::path part = squama::test::temp_dir("batch_kill_part") / "b";
   run_command("timeout --signal=KILL " + std::to_string(0.4 * wall) + " " +
-              q(squama::test::squama_binary()) + " batch " + q(sweep("spin_smoke.toml")) +
-              " --jobs 2 --out " + q(part) + " >/dev/null 2>&1");
+              shell_arg(squama::test::squama_binary()) + " batch " +
+              shell_arg(sweep("spin_smoke.toml")) + " --jobs 2 --out " + shell_arg(part) +
+              " >/dev/null 2>&1");
   const size_t finished_before = run_dirs(part).size();
   INFO("killed after " << 0.4 * wall << " s with " << finished_before << " runs finished");
   CHECK(finished_before < 9);
@@ -108,8 +109,8 @@ TEST_CASE("batch cli: a batch killed mid-run resumes to the same per-run results
   const auto orphans = run_command("sleep 0.5; pgrep -f -c '[" + runs.substr(0, 1) + "]" +
                                    runs.substr(1) + "' || true");
   CHECK(orphans.output == "0\n");
-  const auto again =
-      run_squama("batch " + q(sweep("spin_smoke.toml")) + " --jobs 2 --resume --out " + q(part));
+  const auto again = run_squama("batch " + shell_arg(sweep("spin_smoke.toml")) +
+                                " --jobs 2 --resume --out " + shell_arg(part));
   INFO(again.output);
   REQUIRE(again.exit_code == 0);
   REQUIRE(run_dirs(part) == run_dirs(whole));
@@ -130,25 +131,27 @@ TEST_CASE(
                            squama::test::project_path("three_link_spin.toml").string() +
                            "\"]\nmethods = [\"random\"]\nseeds = [1]\n[options]\nevaluations = 3\n";
   squama::write_file_atomic(s, text);
-  REQUIRE(run_squama("batch " + q(s) + " --jobs 1 --out " + q(dir / "b")).exit_code == 0);
-  auto r = run_squama("batch " + q(s) + " --out " + q(dir / "b"));
+  REQUIRE(
+      run_squama("batch " + shell_arg(s) + " --jobs 1 --out " + shell_arg(dir / "b")).exit_code ==
+      0);
+  auto r = run_squama("batch " + shell_arg(s) + " --out " + shell_arg(dir / "b"));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output,
              Catch::Contains("holds a batch already (sweep.toml); --resume continues it"));
   squama::write_file_atomic(s,
                             text + "[[override]]\nmethod = \"random\"\noptions = { batch = 1 }\n");
-  r = run_squama("batch " + q(s) + " --resume --out " + q(dir / "b"));
+  r = run_squama("batch " + shell_arg(s) + " --resume --out " + shell_arg(dir / "b"));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains("differs from the sweep this batch started with"));
   squama::write_file_atomic(s, "[batch]\nprojects = []\n");
-  r = run_squama("batch " + q(s) + " --out " + q(dir / "c"));
+  r = run_squama("batch " + shell_arg(s) + " --out " + shell_arg(dir / "c"));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains("s.toml:2: batch.projects: list at least one project file"));
   CHECK_FALSE(fs::exists(dir / "c"));
   // A run that fails (an option design rejects) is named with its log; the batch exits 2.
   squama::write_file_atomic(
       s, text + "[[override]]\nmethod = \"random\"\noptions = { evaluations = 0 }\n");
-  r = run_squama("batch " + q(s) + " --out " + q(dir / "d"));
+  r = run_squama("batch " + shell_arg(s) + " --out " + shell_arg(dir / "d"));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains("some runs failed"));
   CHECK_THAT(r.output, Catch::Contains("random_s1.log"));
@@ -157,7 +160,8 @@ TEST_CASE(
 
 TEST_CASE("batch cli: fig6_smoke co-designs the I robot with every method and writes every file") {
   const fs::path out = squama::test::temp_dir("batch_fig6_smoke") / "b";
-  const auto r = run_squama("batch " + q(sweep("fig6_smoke.toml")) + " --jobs 2 --out " + q(out));
+  const auto r = run_squama("batch " + shell_arg(sweep("fig6_smoke.toml")) + " --jobs 2 --out " +
+                            shell_arg(out));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   const squama::CsvTable t = squama::read_csv((out / "summary.csv").string());

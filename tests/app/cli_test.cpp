@@ -22,7 +22,8 @@ TEST_CASE("cli: bad arguments exit with code 2") {
 }
 
 TEST_CASE("cli: check passes on a shipped project and prints its summary") {
-  auto r = run_squama("check '" + squama::test::project_path("three_link_square_rearward.toml").string() + "'");
+  auto r = run_squama("check '" +
+                      squama::test::project_path("three_link_square_rearward.toml").string() + "'");
   CHECK(r.exit_code == 0);
   CHECK(r.output.find("3 links, 2 joints, 1 bodies, 5 DOFs") != std::string::npos);
   CHECK(r.output.find("total length 0.300 m") != std::string::npos);

@@ -8,18 +8,21 @@
 #include "test_paths.h"
 
 using squama::test::run_squama;
+using squama::test::shell_arg;
 namespace fs = std::filesystem;
 
 namespace {
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-std::string snake() { return q(squama::test::data_path("deploy/calibrated_snake.toml")); }
+std::string snake() {
+  return shell_arg(squama::test::data_path("deploy/calibrated_snake.toml"));
+}
 }  // namespace
 
 TEST_CASE("deploy cli: an open-loop bundle has manifest, schedule and runner with the servo map") {
   fs::path out = squama::test::temp_dir("deploy_cli_open") / "bundle";
   auto design = squama::test::temp_dir("deploy_cli_design") / "design.json";
   squama::write_file_atomic(design, R"({"orientation_deg": [10, 20, 30, -40]})");
-  auto r = run_squama("deploy " + snake() + " --design " + q(design) + " --out " + q(out));
+  auto r = run_squama("deploy " + snake() + " --design " + shell_arg(design) + " --out " +
+                      shell_arg(out));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK(fs::exists(out / "schedule.csv"));
@@ -40,28 +43,31 @@ TEST_CASE("deploy cli: an open-loop bundle has manifest, schedule and runner wit
 
 TEST_CASE("deploy cli: errors exit 2 and leave an existing bundle untouched") {
   fs::path out = squama::test::temp_dir("deploy_cli_fail") / "bundle";
-  REQUIRE(run_squama("deploy " + snake() + " --out " + q(out)).exit_code == 0);
+  REQUIRE(run_squama("deploy " + snake() + " --out " + shell_arg(out)).exit_code == 0);
   std::string before = squama::read_file(out / "manifest.json");
-  auto bad_design = run_squama("deploy " + snake() + " --design /nonexistent/d.json --out " + q(out));
+  auto bad_design =
+      run_squama("deploy " + snake() + " --design /nonexistent/d.json --out " + shell_arg(out));
   CHECK(bad_design.exit_code == 2);
   CHECK(bad_design.output.find("/nonexistent/d.json: no such file") != std::string::npos);
-  auto bad_rate = run_squama("deploy " + snake() + " --rate 3 --out " + q(out));
+  auto bad_rate = run_squama("deploy " + snake() + " --rate 3 --out " + shell_arg(out));
   CHECK(bad_rate.exit_code == 2);
   CHECK(squama::read_file(out / "manifest.json") == before);
   for (const auto& e : fs::directory_iterator(out.parent_path()))
     CHECK(e.path().filename() == "bundle");  // no staging leftovers
 }
 
-TEST_CASE("deploy cli: a non-bundle directory is not replaced and a policy makes a closed-loop bundle") {
+TEST_CASE(
+    "deploy cli: a non-bundle directory is not replaced and a policy makes a closed-loop bundle") {
   fs::path dir = squama::test::temp_dir("deploy_cli_other");
   squama::write_file_atomic(dir / "notes.txt", "mine");
-  auto r = run_squama("deploy " + snake() + " --out " + q(dir));
+  auto r = run_squama("deploy " + snake() + " --out " + shell_arg(dir));
   CHECK(r.exit_code == 2);
   CHECK(r.output.find("not a squama bundle") != std::string::npos);
   CHECK(fs::exists(dir / "notes.txt"));
   fs::path out = squama::test::temp_dir("deploy_cli_closed") / "bundle";
   auto c = run_squama("deploy " + snake() + " --policy " +
-                      q(squama::test::data_path("deploy/policy_tiny.json")) + " --out " + q(out));
+                      shell_arg(squama::test::data_path("deploy/policy_tiny.json")) + " --out " +
+                      shell_arg(out));
   INFO(c.output);
   REQUIRE(c.exit_code == 0);
   auto m = nlohmann::json::parse(squama::read_file(out / "manifest.json"));

@@ -10,22 +10,25 @@
 #include "test_paths.h"
 
 using squama::test::run_squama;
+using squama::test::shell_arg;
 namespace fs = std::filesystem;
 
 namespace {
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-std::string turning() { return q(squama::test::project_path("three_link_turning.toml")); }
+std::string turning() {
+  return shell_arg(squama::test::project_path("three_link_turning.toml"));
+}
 }  // namespace
 
-TEST_CASE("design cli: a short search writes history, best design, project, trajectory and manifest") {
+TEST_CASE(
+    "design cli: a short search writes history, best design, project, trajectory and manifest") {
   const fs::path out = squama::test::temp_dir("design_cli");
-  auto r = run_squama("design " + turning() + " --evaluations 8 --seed 2 --out " + q(out));
+  auto r = run_squama("design " + turning() + " --evaluations 8 --seed 2 --out " + shell_arg(out));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK(r.output.find("ETA") != std::string::npos);
   CHECK(r.output.find("best (evaluation") != std::string::npos);
-  for (const char* f : {"design_history.csv", "best_design.json", "project.toml", "trajectory.csv", "summary.json",
-                        "run.json", "checkpoint.json"})
+  for (const char* f : {"design_history.csv", "best_design.json", "project.toml", "trajectory.csv",
+                        "summary.json", "run.json", "checkpoint.json"})
     CHECK(fs::exists(out / f));
   const std::string history = squama::read_file(out / "design_history.csv");
   CHECK(std::count(history.begin(), history.end(), '\n') == 1 + 8);
@@ -37,14 +40,17 @@ TEST_CASE("design cli: a short search writes history, best design, project, traj
   CHECK(manifest["control_steps"] == 8 * 20);
 
   // The best design feeds the other commands, and the folder renders its history.
-  CHECK(run_squama("simulate " + turning() + " --design " + q(out / "best_design.json") + " --out " + q(out / "sim"))
+  CHECK(run_squama("simulate " + turning() + " --design " + shell_arg(out / "best_design.json") +
+                   " --out " + shell_arg(out / "sim"))
             .exit_code == 0);
-  auto v = run_squama("render " + q(out) + " --view history --out " + q(out / "history.png"));
+  auto v = run_squama("render " + shell_arg(out) + " --view history --out " +
+                      shell_arg(out / "history.png"));
   INFO(v.output);
   CHECK(v.exit_code == 0);
 
   // Resuming with a larger budget continues the same search.
-  auto more = run_squama("design " + turning() + " --evaluations 12 --seed 2 --resume --out " + q(out));
+  auto more = run_squama("design " + turning() + " --evaluations 12 --seed 2 --resume --out " +
+                         shell_arg(out));
   INFO(more.output);
   CHECK(more.exit_code == 0);
   const std::string longer = squama::read_file(out / "design_history.csv");
@@ -52,10 +58,14 @@ TEST_CASE("design cli: a short search writes history, best design, project, traj
   CHECK(std::count(longer.begin(), longer.end(), '\n') == 1 + 12);
 }
 
-TEST_CASE("design cli: a fresh `simulate --design` of every recorded design reproduces its score exactly") {
+TEST_CASE(
+    "design cli: a fresh `simulate --design` of every recorded design reproduces its score "
+    "exactly") {
   const fs::path out = squama::test::temp_dir("design_cli_purity");
-  const std::string spin = q(squama::test::project_path("three_link_spin.toml"));
-  auto r = run_squama("design " + spin + " --method random --evaluations 5 --seed 3 --workers 1 --out " + q(out));
+  const std::string spin = shell_arg(squama::test::project_path("three_link_spin.toml"));
+  auto r =
+      run_squama("design " + spin + " --method random --evaluations 5 --seed 3 --workers 1 --out " +
+                 shell_arg(out));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   const nlohmann::json ck = nlohmann::json::parse(squama::read_file(out / "checkpoint.json"));
@@ -65,30 +75,37 @@ TEST_CASE("design cli: a fresh `simulate --design` of every recorded design repr
     // A design file with the exact radians the search evaluated.
     const fs::path design = out / ("design" + std::to_string(e) + ".json");
     std::vector<double> deg;
-    for (double d : rec["orientation_rad"].get<std::vector<double>>()) deg.push_back(d * 180.0 / M_PI);
-    squama::write_file_atomic(design,
-                              nlohmann::json{{"orientation_deg", deg}, {"orientation_rad", rec["orientation_rad"]}}.dump());
+    for (double d : rec["orientation_rad"].get<std::vector<double>>())
+      deg.push_back(d * 180.0 / M_PI);
+    squama::write_file_atomic(design, nlohmann::json{{"orientation_deg", deg},
+                                                     {"orientation_rad", rec["orientation_rad"]}}
+                                          .dump());
     const fs::path sim = out / ("sim" + std::to_string(e));
-    auto s = run_squama("simulate " + spin + " --design " + q(design) + " --out " + q(sim));
+    auto s = run_squama("simulate " + spin + " --design " + shell_arg(design) + " --out " +
+                        shell_arg(sim));
     INFO(s.output);
     REQUIRE(s.exit_code == 0);
     const nlohmann::json summary = nlohmann::json::parse(squama::read_file(sim / "summary.json"));
     CHECK(summary["objective"]["name"] == "rotation_deg");
-    CHECK(summary["objective"]["score"].get<double>() == rec["score"].get<double>());  // JSON doubles round-trip
+    CHECK(summary["objective"]["score"].get<double>() ==
+          rec["score"].get<double>());  // JSON doubles round-trip
   }
   const nlohmann::json best = nlohmann::json::parse(squama::read_file(out / "best_design.json"));
-  auto s = run_squama("simulate " + spin + " --design " + q(out / "best_design.json") + " --out " + q(out / "best"));
+  auto s = run_squama("simulate " + spin + " --design " + shell_arg(out / "best_design.json") +
+                      " --out " + shell_arg(out / "best"));
   REQUIRE(s.exit_code == 0);
-  const nlohmann::json summary = nlohmann::json::parse(squama::read_file(out / "best" / "summary.json"));
+  const nlohmann::json summary =
+      nlohmann::json::parse(squama::read_file(out / "best" / "summary.json"));
   CHECK(summary["objective"]["score"].get<double>() == best["score"].get<double>());
 }
 
 TEST_CASE("design cli: tasks and methods it cannot run are user errors") {
   const fs::path out = squama::test::temp_dir("design_cli_errors");
-  auto nav = run_squama("design " + q(squama::test::project_path("three_link_nav.toml")) + " --out " + q(out));
+  auto nav = run_squama("design " + shell_arg(squama::test::project_path("three_link_nav.toml")) +
+                        " --out " + shell_arg(out));
   CHECK(nav.exit_code == 2);
   CHECK(nav.output.find("three_link_nav.toml: [task] type") != std::string::npos);
-  auto bad = run_squama("design " + turning() + " --method annealing --out " + q(out));
+  auto bad = run_squama("design " + turning() + " --method annealing --out " + shell_arg(out));
   CHECK(bad.exit_code == 2);
   CHECK(bad.output.find("annealing") != std::string::npos);
   CHECK_FALSE(fs::exists(out / "design_history.csv"));
@@ -96,13 +113,16 @@ TEST_CASE("design cli: tasks and methods it cannot run are user errors") {
 
 TEST_CASE("design cli: --compare runs every method over seeds and writes the comparison") {
   const fs::path out = squama::test::temp_dir("design_cli_compare");
-  const std::string spin = q(squama::test::project_path("three_link_spin.toml"));
-  auto r = run_squama("design " + spin + " --compare trust_region,random --seeds 2 --evaluations 6 --out " + q(out));
+  const std::string spin = shell_arg(squama::test::project_path("three_link_spin.toml"));
+  auto r = run_squama("design " + spin +
+                      " --compare trust_region,random --seeds 2 --evaluations 6 --out " +
+                      shell_arg(out));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK(r.output.find("| trust_region | 2 |") != std::string::npos);
   CHECK(r.output.find("| random | 2 |") != std::string::npos);
-  for (const char* f : {"comparison.md", "comparison.csv", "best_so_far.csv", "trust_region/seed1/design_history.csv",
+  for (const char* f : {"comparison.md", "comparison.csv", "best_so_far.csv",
+                        "trust_region/seed1/design_history.csv",
                         "trust_region/seed2/best_design.json", "random/seed2/project.toml"})
     CHECK(fs::exists(out / f));
   const std::string csv = squama::read_file(out / "comparison.csv");
@@ -110,59 +130,70 @@ TEST_CASE("design cli: --compare runs every method over seeds and writes the com
   // Every run starts from the project's design: evaluation 1 of each curve is the same score.
   const std::string curves = squama::read_file(out / "best_so_far.csv");
   CHECK(curves.find("\n1,") != std::string::npos);
-  auto v = run_squama("render " + q(out / "trust_region" / "seed1") + " --view simulation --time 2 --out " +
-                      q(out / "best.png"));
+  auto v = run_squama("render " + shell_arg(out / "trust_region" / "seed1") +
+                      " --view simulation --time 2 --out " + shell_arg(out / "best.png"));
   CHECK(v.exit_code == 0);
 }
 
 TEST_CASE("codesign cli: two rounds write a run folder with the best design and its policy") {
   const fs::path out = squama::test::temp_dir("codesign_cli");
-  const std::string nav = q(squama::test::project_path("three_link_nav.toml"));
-  auto r = run_squama("codesign " + nav + " --designs 2 --ppo-iterations 1 --eval-episodes 1 --seed 3 --out " + q(out));
+  const std::string nav = shell_arg(squama::test::project_path("three_link_nav.toml"));
+  auto r = run_squama("codesign " + nav +
+                      " --designs 2 --ppo-iterations 1 --eval-episodes 1 --seed 3 --out " +
+                      shell_arg(out));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK(r.output.find("design 2/2") != std::string::npos);
-  for (const char* f : {"design_history.csv", "best_design.json", "policy.json", "final_policy.json", "checkpoint.json",
-                        "project.toml", "run.json", "eval.json"})
+  for (const char* f :
+       {"design_history.csv", "best_design.json", "policy.json", "final_policy.json",
+        "checkpoint.json", "project.toml", "run.json", "eval.json"})
     CHECK(fs::exists(out / f));
   const std::string history = squama::read_file(out / "design_history.csv");
-  CHECK(history.rfind("iteration,evaluation,restart,head_deg,mid_deg,tail_deg,score,score_se,centre,centre_score,best_score,tr_side_deg,diverged,success_rate", 0) == 0);
+  CHECK(history.rfind("iteration,evaluation,restart,head_deg,mid_deg,tail_deg,score,score_se,"
+                      "centre,centre_score,best_score,tr_side_deg,diverged,success_rate",
+                      0) == 0);
   CHECK(std::count(history.begin(), history.end(), '\n') == 3);
   auto manifest = nlohmann::json::parse(squama::read_file(out / "run.json"));
   CHECK(manifest["control_steps"] == 2 * 2048);
   // The folder deploys and renders with its best design's policy.
-  CHECK(run_squama("deploy " + q(out / "project.toml") + " --policy " + q(out / "policy.json") + " --out " +
-                   q(out / "bundle"))
+  CHECK(run_squama("deploy " + shell_arg(out / "project.toml") + " --policy " +
+                   shell_arg(out / "policy.json") + " --out " + shell_arg(out / "bundle"))
             .exit_code == 0);
-  CHECK(run_squama("render " + q(out) + " --view history --out " + q(out / "history.png")).exit_code == 0);
-  auto open_loop = run_squama("codesign " + turning() + " --designs 2 --out " + q(out / "x"));
+  CHECK(run_squama("render " + shell_arg(out) + " --view history --out " +
+                   shell_arg(out / "history.png"))
+            .exit_code == 0);
+  auto open_loop =
+      run_squama("codesign " + turning() + " --designs 2 --out " + shell_arg(out / "x"));
   CHECK(open_loop.exit_code == 2);
   CHECK(open_loop.output.find("point_navigation") != std::string::npos);
 }
 
 TEST_CASE("design cli: a tampered checkpoint is a located user error, never an internal one") {
   const fs::path out = squama::test::temp_dir("design_cli_tampered");
-  const std::string spin = q(squama::test::project_path("three_link_spin.toml"));
-  REQUIRE(run_squama("design " + spin + " --evaluations 3 --out " + q(out)).exit_code == 0);
+  const std::string spin = shell_arg(squama::test::project_path("three_link_spin.toml"));
+  REQUIRE(run_squama("design " + spin + " --evaluations 3 --out " + shell_arg(out)).exit_code == 0);
   const std::string good = squama::read_file(out / "checkpoint.json");
   struct Case {
     const char* what;
     std::function<void(nlohmann::json&)> tamper;
     const char* message;
   };
-  for (const Case& c : {Case{"string score", [](nlohmann::json& j) { j["records"][1]["score"] = "high"; },
-                             "records[1].score: expected a number or null"},
-                        Case{"missing orientation", [](nlohmann::json& j) { j["records"][0].erase("orientation_rad"); },
-                             "records[0].orientation_rad: missing"},
-                        Case{"short orientation", [](nlohmann::json& j) { j["records"][2]["orientation_rad"] = {1.0}; },
-                             "records[2].orientation_rad: expected an array of 3, found an array of 1"},
-                        Case{"records not an array", [](nlohmann::json& j) { j["records"] = 7; },
-                             "records: expected an array"}}) {
+  for (const Case& c :
+       {Case{"string score", [](nlohmann::json& j) { j["records"][1]["score"] = "high"; },
+             "records[1].score: expected a number or null"},
+        Case{"missing orientation",
+             [](nlohmann::json& j) { j["records"][0].erase("orientation_rad"); },
+             "records[0].orientation_rad: missing"},
+        Case{"short orientation",
+             [](nlohmann::json& j) { j["records"][2]["orientation_rad"] = {1.0}; },
+             "records[2].orientation_rad: expected an array of 3, found an array of 1"},
+        Case{"records not an array", [](nlohmann::json& j) { j["records"] = 7; },
+             "records: expected an array"}}) {
     INFO(c.what);
     nlohmann::json j = nlohmann::json::parse(good);
     c.tamper(j);
     squama::write_file_atomic(out / "checkpoint.json", j.dump());
-    auto r = run_squama("design " + spin + " --evaluations 3 --resume --out " + q(out));
+    auto r = run_squama("design " + spin + " --evaluations 3 --resume --out " + shell_arg(out));
     CHECK(r.exit_code == 2);
     CHECK(r.output.find("checkpoint.json: " + std::string(c.message)) != std::string::npos);
     CHECK(r.output.find("json.exception") == std::string::npos);

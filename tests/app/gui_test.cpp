@@ -23,7 +23,10 @@ const std::string kScales = (test::source_dir() / "scales").string();
 size_t count_colour(const unsigned char* rgba, size_t pixels, scene::Color c) {
   size_t n = 0;
   for (size_t i = 0; i < pixels; ++i)
-    if (std::abs(rgba[4 * i] - c.r) + std::abs(rgba[4 * i + 1] - c.g) + std::abs(rgba[4 * i + 2] - c.b) <= 6) ++n;
+    if (std::abs(rgba[4 * i] - c.r) + std::abs(rgba[4 * i + 1] - c.g) +
+            std::abs(rgba[4 * i + 2] - c.b) <=
+        6)
+      ++n;
   return n;
 }
 
@@ -69,9 +72,10 @@ TEST_CASE("gui: the GLFW window opens, draws and closes under xvfb-run") {
 #if defined(__SANITIZE_ADDRESS__)
   env = "LSAN_OPTIONS=\"$LSAN_OPTIONS:detect_leaks=0\" ";
 #endif
-  std::string cmd = env + "xvfb-run -a -s '-screen 0 1280x800x24' '" + test::squama_binary().string() +
-                    "' gui '" + kProject + "' --width 1200 --height 700 --frames 3 --screenshot '" +
-                    shot.string() + "' >'" + (dir / "log.txt").string() + "' 2>&1";
+  std::string cmd = env + "xvfb-run -a -s '-screen 0 1280x800x24' '" +
+                    test::squama_binary().string() + "' gui '" + kProject +
+                    "' --width 1200 --height 700 --frames 3 --screenshot '" + shot.string() +
+                    "' >'" + (dir / "log.txt").string() + "' 2>&1";
   int status = std::system(cmd.c_str());
   INFO(cmd);
   REQUIRE(status == 0);

@@ -65,9 +65,9 @@ Gif load_gif(const std::filesystem::path& file) {
   Gif gif;
   int* delays = nullptr;
   int count = 0, channels = 0;
-  unsigned char* all = stbi_load_gif_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                 static_cast<int>(bytes.size()), &delays, &gif.width, &gif.height,
-                                                 &count, &channels, 4);
+  unsigned char* all = stbi_load_gif_from_memory(
+      reinterpret_cast<const unsigned char*>(bytes.data()), static_cast<int>(bytes.size()), &delays,
+      &gif.width, &gif.height, &count, &channels, 4);
   REQUIRE(all);
   const size_t frame_bytes = 4 * static_cast<size_t>(gif.width) * static_cast<size_t>(gif.height);
   for (int f = 0; f < count; ++f) {

@@ -5,16 +5,16 @@
 #include <cmath>
 #include <fstream>
 
-#include "engine/parsing/project_reader.h"
+#include "engine/io/trajectory.h"
 #include "engine/model/rest_pose.h"
+#include "engine/parsing/project_reader.h"
+#include "engine/problem/live_run.h"
 #include "engine/scene/curves_scene.h"
 #include "engine/scene/friction_chart.h"
-#include "engine/io/trajectory.h"
 #include "engine/scene/palette.h"
 #include "engine/scene/robot3d_scene.h"
 #include "engine/scene/robot_scene.h"
 #include "engine/scene/run_scenes.h"
-#include "engine/problem/live_run.h"
 #include "engine/scene/topology_scene.h"
 #include "engine/scene/view.h"
 #include "png_probe.h"
@@ -49,15 +49,19 @@ TEST_CASE("render: simulation view shows every link of the rest pose where the v
   Project p = read_project(kProject, test::shipped_scales());
   std::vector<LinkPose> poses = rest_poses(p);
   scene::View view = scene::fit_view(scene::scene_from_poses(p, poses), 640, 480);
-  for (const LinkPose& q : poses) CHECK(png.near(view.to_pixel(q.origin()), scene::palette::link_fill, 0, 6));
+  for (const LinkPose& q : poses)
+    CHECK(png.near(view.to_pixel(q.origin()), scene::palette::link_fill, 0, 6));
   // ... and not far outside the robot: 0.1 m ahead of the head is ground.
   CHECK_FALSE(png.near(view.to_pixel({0.1, 0.0}), scene::palette::link_fill, 0, 6));
 }
 
-TEST_CASE("render: the 3D simulation view of a contact-mode project shows each link where the camera puts it") {
+TEST_CASE(
+    "render: the 3D simulation view of a contact-mode project shows each link where the camera "
+    "puts it") {
   const std::string contact = test::project_path("three_link_square_contact.toml").string();
   fs::path dir = test::temp_dir("render_sim3d");
-  auto r = test::run_squama("render '" + contact + "' --view simulation3d --time 0.5 --width 640 --height 480 --out '" +
+  auto r = test::run_squama("render '" + contact +
+                            "' --view simulation3d --time 0.5 --width 640 --height 480 --out '" +
                             (dir / "sim3d.png").string() + "'");
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
@@ -100,7 +104,8 @@ TEST_CASE("render: friction view draws the raw profile through its radar points"
     Vec2 at = view.to_pixel(scene::radar_point(rear.mu[k], k, 0.0) + shift);
     CHECK(png.near(at, scene::palette::raw_profile));
   }
-  CHECK(png.near(view.to_pixel(shift), scene::palette::scale_axis, 4));  // the axis arrow starts at the centre
+  CHECK(png.near(view.to_pixel(shift), scene::palette::scale_axis,
+                 4));  // the axis arrow starts at the centre
 }
 
 TEST_CASE("render: topology view draws one node per link") {
@@ -110,7 +115,8 @@ TEST_CASE("render: topology view draws one node per link") {
   Project p = read_project(kProject, test::shipped_scales());
   scene::Scene s = scene::topology_scene(p);
   scene::View view = scene::fit_view(s, 500, 300);
-  for (Vec2 at : scene::topology_layout(p)) CHECK(png.near(view.to_pixel(at), scene::palette::node_fill, 0, 6));
+  for (Vec2 at : scene::topology_layout(p))
+    CHECK(png.near(view.to_pixel(at), scene::palette::node_fill, 0, 6));
 }
 
 TEST_CASE("render: curves view plots the CSV's numeric columns") {
@@ -123,26 +129,31 @@ TEST_CASE("render: curves view plots the CSV's numeric columns") {
   const scene::ChartAxes reward = scene::chart_axes(t, 0, {1}), loss = scene::chart_axes(t, 0, {2});
   CHECK(reward.y_hi == 10);
   CHECK(loss.y_hi == 1);  // not squashed by the other column's range
-  CHECK(png.near(view.to_pixel(reward.to_chart(2, 4) + scene::run_curves_offset(0, 2)), scene::palette::series(0)));
-  CHECK(png.near(view.to_pixel(loss.to_chart(1, 0.5) + scene::run_curves_offset(1, 2)), scene::palette::series(1)));
-  CHECK(png.near(view.to_pixel(loss.to_chart(3, 0.125) + scene::run_curves_offset(1, 2)), scene::palette::series(1)));
+  CHECK(png.near(view.to_pixel(reward.to_chart(2, 4) + scene::run_curves_offset(0, 2)),
+                 scene::palette::series(0)));
+  CHECK(png.near(view.to_pixel(loss.to_chart(1, 0.5) + scene::run_curves_offset(1, 2)),
+                 scene::palette::series(1)));
+  CHECK(png.near(view.to_pixel(loss.to_chart(3, 0.125) + scene::run_curves_offset(1, 2)),
+                 scene::palette::series(1)));
 }
 
 TEST_CASE("render: a trajectory gives frame sequences and an animated GIF") {
   fs::path dir = test::temp_dir("render_frames");
-  std::ofstream(dir / "trajectory.csv")
-      << "t,com_x,com_y,heading_rad,neck,waist,head_x,head_y,head_theta,mid_x,mid_y,mid_theta,tail_x,"
-         "tail_y,tail_theta\n"
-         "0,-0.1,0,0,0,0,0,0,0,-0.1,0,0,-0.2,0,0\n"
-         "1,0,0,0,0,0,0.1,0,0,0,0,0,-0.1,0,0\n";
+  std::ofstream(dir / "trajectory.csv") << "t,com_x,com_y,heading_rad,neck,waist,head_x,head_y,"
+                                           "head_theta,mid_x,mid_y,mid_theta,tail_x,"
+                                           "tail_y,tail_theta\n"
+                                           "0,-0.1,0,0,0,0,0,0,0,-0.1,0,0,-0.2,0,0\n"
+                                           "1,0,0,0,0,0,0.1,0,0,0,0,0,-0.1,0,0\n";
   std::string traj = " --trajectory '" + (dir / "trajectory.csv").string() + "'";
-  auto seq = test::run_squama("render '" + kProject + "' --view simulation --frames 3 --width 64 --height 48" +
-                              traj + " --out '" + (dir / "seq").string() + "'");
+  auto seq = test::run_squama("render '" + kProject +
+                              "' --view simulation --frames 3 --width 64 --height 48" + traj +
+                              " --out '" + (dir / "seq").string() + "'");
   INFO(seq.output);
   CHECK(seq.exit_code == 0);
   CHECK(fs::exists(dir / "seq" / "frame_0002.png"));
-  auto gif = test::run_squama("render '" + kProject + "' --view simulation --frames 4 --width 64 --height 48" +
-                              traj + " --out '" + (dir / "walk.gif").string() + "'");
+  auto gif = test::run_squama("render '" + kProject +
+                              "' --view simulation --frames 4 --width 64 --height 48" + traj +
+                              " --out '" + (dir / "walk.gif").string() + "'");
   CHECK(gif.exit_code == 0);
   std::ifstream in(dir / "walk.gif", std::ios::binary);
   std::string head(6, '\0');
@@ -165,8 +176,10 @@ TEST_CASE("render: a trajectory gives frame sequences and an animated GIF") {
   scene::RobotOverlay overlay;
   overlay.traces.push_back(tr.path(0));
   scene::View view = scene::fit_view(scene::scene_from_poses(p, tr.at(0.5), overlay), 800, 600);
-  for (const LinkPose& q : tr.at(0.5)) CHECK(half.near(view.to_pixel(q.origin()), scene::palette::link_fill, 0, 6));
-  CHECK(half.near(view.to_pixel({0.05 + 0.0475, 0}), scene::palette::link_fill, 0, 6));  // head front edge
+  for (const LinkPose& q : tr.at(0.5))
+    CHECK(half.near(view.to_pixel(q.origin()), scene::palette::link_fill, 0, 6));
+  CHECK(half.near(view.to_pixel({0.05 + 0.0475, 0}), scene::palette::link_fill, 0,
+                  6));  // head front edge
   CHECK_FALSE(half.near(view.to_pixel({0.05 + 0.06, 0}), scene::palette::link_fill, 0, 6));
 }
 
@@ -175,5 +188,6 @@ TEST_CASE("render: bad views and missing inputs are user errors") {
   auto r = test::run_squama("render '" + kProject + "' --view curves --out /tmp/x.png");
   CHECK(r.exit_code == 2);
   CHECK(r.output.find("--csv") != std::string::npos);
-  CHECK(test::run_squama("render '" + kProject + "' --view friction --frames 3 --out /tmp/squama_x").exit_code == 2);
+  CHECK(test::run_squama("render '" + kProject + "' --view friction --frames 3 --out /tmp/squama_x")
+            .exit_code == 2);
 }

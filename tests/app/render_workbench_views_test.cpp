@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "engine/parsing/project_reader.h"
 #include "engine/io/run_folder.h"
 #include "engine/model/rest_pose.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/scene/curves_scene.h"
 #include "engine/scene/live_scene.h"
 #include "engine/scene/palette.h"
@@ -21,7 +21,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const ScaleLibrary& library() { return test::shipped_scales(); }
+const ScaleLibrary& library() {
+  return test::shipped_scales();
+}
 
 const std::string kProject = test::project_path("three_link_square_rearward.toml").string();
 const std::string kRun = test::data_path("runs/tiny_run").string();
@@ -42,7 +44,9 @@ bool chassis_shade(int r, int g, int b) {
 
 }  // namespace
 
-TEST_CASE("render: --time without a trajectory simulates the gait and draws links at the simulated centres") {
+TEST_CASE(
+    "render: --time without a trajectory simulates the gait and draws links at the simulated "
+    "centres") {
   fs::path dir = test::temp_dir("render_live");
   test::Png png = render(kProject, "--view simulation --time 2", dir / "t2.png");
   Project p = read_project(kProject, library());
@@ -62,15 +66,18 @@ TEST_CASE("render: --time without a trajectory simulates the gait and draws link
   // Friction arrows and the COM path are in the picture.
   bool force = false;
   for (const auto& f : run.current().forces)
-    force = force || png.near(view.to_pixel(f.at + scene::force_arrow_scale(p) * f.force), scene::palette::force, 3);
+    force = force || png.near(view.to_pixel(f.at + scene::force_arrow_scale(p) * f.force),
+                              scene::palette::force, 3);
   CHECK(force);
   CHECK(png.near(view.to_pixel(run.frame(1).com), scene::palette::trace, 2));
 }
 
 TEST_CASE("render: --frames without a trajectory renders a live simulation as a GIF") {
   fs::path dir = test::temp_dir("render_live_gif");
-  auto r = test::run_squama("render '" + kProject + "' --view simulation --time 1 --frames 5 --width 80 --height 60 --out '" +
-                            (dir / "walk.gif").string() + "'");
+  auto r =
+      test::run_squama("render '" + kProject +
+                       "' --view simulation --time 1 --frames 5 --width 80 --height 60 --out '" +
+                       (dir / "walk.gif").string() + "'");
   INFO(r.output);
   CHECK(r.exit_code == 0);
   // Decoded independently (stb_image): 5 frames of 80 x 60, each a picture
@@ -100,23 +107,30 @@ TEST_CASE("render: a run folder's curves.csv and design history") {
   scene::ChartAxes deg = scene::chart_axes(h, 0, orientation_columns(h));
   CHECK(history.near(hv.to_pixel(deg.to_chart(2, -25)), scene::palette::series(1)));  // mid_deg
   scene::ChartAxes tr = scene::chart_axes(h, 0, {5});
-  CHECK(history.near(hv.to_pixel(tr.to_chart(3, 576) + Vec2{0, -2 * scene::kChartStride}), scene::palette::series(0)));
+  CHECK(history.near(hv.to_pixel(tr.to_chart(3, 576) + Vec2{0, -2 * scene::kChartStride}),
+                     scene::palette::series(0)));
 
-  auto missing = test::run_squama("render '" + dir.string() + "' --view curves --out '" + (dir / "x.png").string() + "'");
+  auto missing = test::run_squama("render '" + dir.string() + "' --view curves --out '" +
+                                  (dir / "x.png").string() + "'");
   CHECK(missing.exit_code == 2);
   CHECK(missing.output.find("curves.csv") != std::string::npos);
 }
 
-TEST_CASE("render: the fabrication view shows the chassis, from a project and from a fabricate folder") {
+TEST_CASE(
+    "render: the fabrication view shows the chassis, from a project and from a fabricate folder") {
   fs::path dir = test::temp_dir("render_fab");
   const std::string fab_project = test::project_path("five_link_fab.toml").string();
-  test::Png png = render(fab_project, "--view fabrication --width 400 --height 300", dir / "fab.png");
+  test::Png png =
+      render(fab_project, "--view fabrication --width 400 --height 300", dir / "fab.png");
   CHECK(png.distinct_colours() > 20);
   CHECK(png.near_if({200, 150}, 30, chassis_shade));
-  auto fab = test::run_squama("fabricate '" + fab_project + "' --out '" + (dir / "parts").string() + "'");
+  auto fab =
+      test::run_squama("fabricate '" + fab_project + "' --out '" + (dir / "parts").string() + "'");
   REQUIRE(fab.exit_code == 0);
-  test::Png from_dir = render((dir / "parts").string(), "--view fabrication --width 400 --height 300", dir / "dir.png");
+  test::Png from_dir = render((dir / "parts").string(),
+                              "--view fabrication --width 400 --height 300", dir / "dir.png");
   CHECK(from_dir.near_if({200, 150}, 30, chassis_shade));
-  CHECK(test::run_squama("render '" + dir.string() + "' --view fabrication --out '" + (dir / "y.png").string() + "'")
+  CHECK(test::run_squama("render '" + dir.string() + "' --view fabrication --out '" +
+                         (dir / "y.png").string() + "'")
             .exit_code == 2);
 }

@@ -13,28 +13,23 @@
 
 using squama::read_file;
 using squama::test::run_squama;
+using squama::test::shell_arg;
 namespace fs = std::filesystem;
-
-namespace {
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
-}  // namespace
 
 TEST_CASE(
     "robustness cli: zero perturbation equals squama simulate of the design; files and a "
     "histogram") {
   const fs::path dir = squama::test::temp_dir("robustness_cli");
   squama::write_file_atomic(dir / "d.json", "{\"orientation_deg\": [170, 287, 272]}");
-  const std::string spin = q(squama::test::project_path("three_link_spin.toml"));
-  auto r = run_squama("robustness " + spin + " --design " + q(dir / "d.json") +
-                      " --perturb-deg 0 --trials 2 --workers 2 --out " + q(dir / "zero"));
+  const std::string spin = shell_arg(squama::test::project_path("three_link_spin.toml"));
+  auto r = run_squama("robustness " + spin + " --design " + shell_arg(dir / "d.json") +
+                      " --perturb-deg 0 --trials 2 --workers 2 --out " + shell_arg(dir / "zero"));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   const nlohmann::json j = nlohmann::json::parse(read_file(dir / "zero" / "robustness.json"));
-  REQUIRE(
-      run_squama("simulate " + spin + " --design " + q(dir / "d.json") + " --out " + q(dir / "sim"))
-          .exit_code == 0);
+  REQUIRE(run_squama("simulate " + spin + " --design " + shell_arg(dir / "d.json") + " --out " +
+                     shell_arg(dir / "sim"))
+              .exit_code == 0);
   const nlohmann::json s = nlohmann::json::parse(read_file(dir / "sim" / "summary.json"));
   CHECK(j["nominal_rotation_deg"].get<double>() ==
         Approx(std::abs(s["heading_change_deg"].get<double>())));
@@ -44,8 +39,8 @@ TEST_CASE(
   const squama::test::Png png = squama::test::load_png(dir / "zero" / "histogram.png");
   CHECK(png.width == 1000);
 
-  r = run_squama("robustness " + spin + " --design " + q(dir / "d.json") +
-                 " --perturb-deg 10 --trials 4 --seed 3 --out " + q(dir / "ten"));
+  r = run_squama("robustness " + spin + " --design " + shell_arg(dir / "d.json") +
+                 " --perturb-deg 10 --trials 4 --seed 3 --out " + shell_arg(dir / "ten"));
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.output, Catch::Contains("% of nominal"));
   const nlohmann::json t = nlohmann::json::parse(read_file(dir / "ten" / "robustness.json"));
@@ -55,8 +50,9 @@ TEST_CASE(
 
 TEST_CASE("robustness cli: a navigation project exits 2 naming it, and writes nothing") {
   const fs::path dir = squama::test::temp_dir("robustness_cli_bad");
-  const auto r = run_squama("robustness " + q(squama::test::project_path("three_link_nav.toml")) +
-                            " --out " + q(dir / "out"));
+  const auto r =
+      run_squama("robustness " + shell_arg(squama::test::project_path("three_link_nav.toml")) +
+                 " --out " + shell_arg(dir / "out"));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains("three_link_nav.toml"));
   CHECK_FALSE(fs::exists(dir / "out"));

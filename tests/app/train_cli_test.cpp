@@ -12,26 +12,26 @@
 #include "test_paths.h"
 
 using squama::test::run_squama;
+using squama::test::shell_arg;
 namespace fs = std::filesystem;
 
 namespace {
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
 std::string nav() {
-  return q(squama::test::project_path("three_link_nav.toml"));
+  return shell_arg(squama::test::project_path("three_link_nav.toml"));
 }
 }  // namespace
 
 TEST_CASE(
     "train cli: one iteration writes policy curves eval and checkpoint and the policy deploys") {
   fs::path out = squama::test::temp_dir("train_cli");
-  auto r = run_squama("train " + nav() +
-                      " --steps 2048 --seed 3 --eval-episodes 2 --workers 2 --out " + q(out));
+  auto r =
+      run_squama("train " + nav() + " --steps 2048 --seed 3 --eval-episodes 2 --workers 2 --out " +
+                 shell_arg(out));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK(r.output.find("ETA") != std::string::npos);
-  for (const char* f : {"policy.json", "curves.csv", "eval.json", "checkpoint.json", "project.toml", "run.json"})
+  for (const char* f :
+       {"policy.json", "curves.csv", "eval.json", "checkpoint.json", "project.toml", "run.json"})
     CHECK(fs::exists(out / f));
   auto manifest = nlohmann::json::parse(squama::read_file(out / "run.json"));
   CHECK(manifest["finished"] == true);
@@ -42,8 +42,8 @@ TEST_CASE(
   CHECK(eval["episodes"] == 2);
   CHECK(eval.contains("speed_m_s"));
 
-  auto e = run_squama("eval " + nav() + " --policy " + q(out / "policy.json") +
-                      " --episodes 1 --seed 4 --out " + q(out / "eval"));
+  auto e = run_squama("eval " + nav() + " --policy " + shell_arg(out / "policy.json") +
+                      " --episodes 1 --seed 4 --out " + shell_arg(out / "eval"));
   INFO(e.output);
   REQUIRE(e.exit_code == 0);
   std::string traj = squama::read_file(out / "eval" / "trajectory.csv");
@@ -51,8 +51,8 @@ TEST_CASE(
   CHECK(std::count(traj.begin(), traj.end(), '\n') ==
         1 + 65);  // header, reset row, 64 control steps
 
-  auto d = run_squama("deploy " + nav() + " --policy " + q(out / "policy.json") + " --out " +
-                      q(out / "bundle"));
+  auto d = run_squama("deploy " + nav() + " --policy " + shell_arg(out / "policy.json") +
+                      " --out " + shell_arg(out / "bundle"));
   INFO(d.output);
   CHECK(d.exit_code == 0);
   CHECK(fs::exists(out / "bundle" / "policy.json"));
@@ -60,8 +60,9 @@ TEST_CASE(
   // The run folder renders: its project.toml with its policy.json driving
   // the live simulation; the target ring is drawn.
   CHECK(fs::exists(out / "project.toml"));
-  auto v = run_squama("render " + q(out) + " --view simulation --time 2 --width 320 --height 240 --out " +
-                      q(out / "nav.png"));
+  auto v = run_squama("render " + shell_arg(out) +
+                      " --view simulation --time 2 --width 320 --height 240 --out " +
+                      shell_arg(out / "nav.png"));
   INFO(v.output);
   REQUIRE(v.exit_code == 0);
   squama::test::Png png = squama::test::load_png(out / "nav.png");
@@ -73,9 +74,10 @@ TEST_CASE(
       green += std::abs(c[0] - t.r) + std::abs(c[1] - t.g) + std::abs(c[2] - t.b) < 40;
     }
   CHECK(green > 20);
-  auto bad = run_squama("render " + q(squama::test::project_path("three_link_square_rearward.toml")) +
-                        " --view simulation --time 1 --policy " + q(out / "policy.json") + " --out " +
-                        q(out / "bad.png"));
+  auto bad = run_squama("render " +
+                        shell_arg(squama::test::project_path("three_link_square_rearward.toml")) +
+                        " --view simulation --time 1 --policy " + shell_arg(out / "policy.json") +
+                        " --out " + shell_arg(out / "bad.png"));
   CHECK(bad.exit_code == 2);
   CHECK(bad.output.find("no point_navigation task") != std::string::npos);
   CHECK_FALSE(fs::exists(out / "bad.png"));
@@ -83,25 +85,30 @@ TEST_CASE(
 
 TEST_CASE("train cli: resuming with other options names the checkpoint field and exits 2") {
   fs::path out = squama::test::temp_dir("train_cli_resume");
-  REQUIRE(run_squama("train " + nav() + " --steps 2048 --seed 3 --eval-episodes 1 --out " + q(out))
+  REQUIRE(run_squama("train " + nav() + " --steps 2048 --seed 3 --eval-episodes 1 --out " +
+                     shell_arg(out))
               .exit_code == 0);
-  auto r = run_squama("train " + nav() + " --steps 2048 --seed 4 --resume --out " + q(out));
+  auto r = run_squama("train " + nav() + " --steps 2048 --seed 4 --resume --out " + shell_arg(out));
   CHECK(r.exit_code == 2);
   CHECK(r.output.find("checkpoint.json: config.seed") != std::string::npos);
 }
 
 TEST_CASE("eval cli: a project without point navigation is a user error") {
-  auto r = run_squama("eval " + q(squama::test::project_path("three_link_square_rearward.toml")) +
-                      " --baseline zero --out " + q(squama::test::temp_dir("eval_cli_bad")));
+  auto r = run_squama(
+      "eval " + shell_arg(squama::test::project_path("three_link_square_rearward.toml")) +
+      " --baseline zero --out " + shell_arg(squama::test::temp_dir("eval_cli_bad")));
   CHECK(r.exit_code == 2);
   CHECK(r.output.find("task.type") != std::string::npos);
 }
 
-TEST_CASE("train cli: a tampered checkpoint is refused naming the field, and nothing is overwritten") {
+TEST_CASE(
+    "train cli: a tampered checkpoint is refused naming the field, and nothing is overwritten") {
   const fs::path out = squama::test::temp_dir("train_cli_tampered");
   const std::string nav = "'" + squama::test::data_path("projects/tiny_nav.toml").string() + "'";
-  const std::string args = "train " + nav + " --steps 6144 --workers 1 --out '" + out.string() + "'";
-  auto first = run_squama("train " + nav + " --steps 6144 --workers 1 --out '" + out.string() + "'");
+  const std::string args =
+      "train " + nav + " --steps 6144 --workers 1 --out '" + out.string() + "'";
+  auto first =
+      run_squama("train " + nav + " --steps 6144 --workers 1 --out '" + out.string() + "'");
   REQUIRE(first.exit_code == 0);
   const std::string good = squama::read_file(out / "checkpoint.json");
   const std::string policy = squama::read_file(out / "policy.json");
@@ -110,14 +117,18 @@ TEST_CASE("train cli: a tampered checkpoint is refused naming the field, and not
     std::function<void(nlohmann::json&)> tamper;
     const char* message;
   };
-  for (const Case& c : {Case{"negative Adam step", [](nlohmann::json& j) { j["adam"]["t"] = -5; }, "adam.t: expected an integer within"},
-                        Case{"negative Adam variance", [](nlohmann::json& j) { j["adam"]["v"][3] = -1.0; },
-                             "adam.v[3]: expected a finite number >= 0"},
-                        Case{"iteration -1", [](nlohmann::json& j) { j["iteration"] = -1; }, "iteration: expected an integer within [0, 3]"},
-                        Case{"control steps that do not match", [](nlohmann::json& j) { j["control_steps"] = 6144; },
-                             "control_steps: expected iteration x 2048"},
-                        Case{"negative observation variance", [](nlohmann::json& j) { j["obs_rms"]["var"][0] = -2.0; },
-                             "obs_rms.var[0]"}}) {
+  for (const Case& c :
+       {Case{"negative Adam step", [](nlohmann::json& j) { j["adam"]["t"] = -5; },
+             "adam.t: expected an integer within"},
+        Case{"negative Adam variance", [](nlohmann::json& j) { j["adam"]["v"][3] = -1.0; },
+             "adam.v[3]: expected a finite number >= 0"},
+        Case{"iteration -1", [](nlohmann::json& j) { j["iteration"] = -1; },
+             "iteration: expected an integer within [0, 3]"},
+        Case{"control steps that do not match",
+             [](nlohmann::json& j) { j["control_steps"] = 6144; },
+             "control_steps: expected iteration x 2048"},
+        Case{"negative observation variance",
+             [](nlohmann::json& j) { j["obs_rms"]["var"][0] = -2.0; }, "obs_rms.var[0]"}}) {
     INFO(c.what);
     nlohmann::json j = nlohmann::json::parse(good);
     j["iteration"] = 2;  // a checkpoint part-way through the 3-iteration budget

@@ -36,10 +36,11 @@ TEST_CASE("statistics: Welch's t-test on equal and unequal variances") {
   CHECK(u.t == Approx(-2.188715));
   CHECK(u.df == Approx(7.156720));
   CHECK(u.p == Approx(0.063965).epsilon(1e-4));
-  // The I robot's trust region against fixed_rl, README's table (3 seeds each).
-  const WelchTest i = welch_t_test({0.113, 0.101, 0.124}, {0.131, 0.108, 0.160});
-  CHECK(i.df == Approx(2.751050));
-  CHECK(i.p == Approx(0.311371).epsilon(1e-4));
+  // README's I robot: the Fig. 6 speed of trust_region against fixed_rl, seeds 1-3 (4 digits).
+  const WelchTest i = welch_t_test({0.1058, 0.1089, 0.1236}, {0.1520, 0.1064, 0.1335});
+  CHECK(i.t == Approx(-1.246417));
+  CHECK(i.df == Approx(2.667888));
+  CHECK(i.p == Approx(0.310851).epsilon(1e-4));
   CHECK_FALSE(welch_t_test({1}, {2, 3}).defined);
   CHECK_FALSE(welch_t_test({1, 1}, {2, 2}).defined);  // no variance: no test
 }
