@@ -72,8 +72,9 @@ GridResult run_grid(const Project& p, const ObjectiveFactory& make, const GridOp
   const fs::path csv = fs::path(o.out_dir) / "grid.csv";
   std::string text = grid_header(p);
   if (o.resume && fs::exists(csv)) {
-    const CsvTable t = read_csv(csv.string());
-    if (text != read_file(csv).substr(0, text.size()))
+    const std::string written = read_file(csv);
+    const CsvTable t = parse_csv(written, csv.string());
+    if (text != written.substr(0, text.size()))
       throw UserError(csv.string() + ": the header is not this project's grid; use a new --out");
     for (size_t k = 0; k < t.rows.size(); ++k) {
       const long index = static_cast<long>(t.rows[k][0]);

@@ -57,7 +57,7 @@ std::vector<RunOutcome> run_batch(const Sweep& sweep, const std::vector<BatchRun
     o.progress(fmt::format("batch {}: {} ({})", sweep.name,
                            batch_progress_line(done, running, left, o.jobs, mean), what));
   };
-  if (o.progress) report(todo.empty() ? "every run already finished" : "starting");
+  report(todo.empty() ? "every run already finished" : "starting");
   std::atomic<size_t> next{0};
   auto worker = [&] {
     for (size_t k; (k = next.fetch_add(1)) < todo.size();) {

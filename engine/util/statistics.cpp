@@ -124,26 +124,20 @@ MannWhitneyTest mann_whitney_u(const std::vector<double>& a, const std::vector<d
     return m;
   }
   // Exact distribution: every way to choose which na of the pooled values are "a".
-  const double observed_gap = std::abs(m.u - centre);
+  std::vector<double> gaps;  // |U - centre| of each arrangement
   std::vector<bool> pick(n, false);
   std::fill(pick.end() - static_cast<long>(na), pick.end(), true);
-  long long total = 0, extreme = 0;
-  double most_extreme_gap = 0.0;
-  do {
-    const double gap = std::abs(u_of(pick) - centre);
-    ++total;
-    if (gap >= observed_gap - 1e-9) ++extreme;
-    most_extreme_gap = std::max(most_extreme_gap, gap);
-  } while (std::next_permutation(pick.begin(), pick.end()));
-  m.p = static_cast<double>(extreme) / static_cast<double>(total);
-  // The smallest p: only the most extreme arrangements count.
-  long long at_most = 0;
-  std::fill(pick.begin(), pick.end(), false);
-  std::fill(pick.end() - static_cast<long>(na), pick.end(), true);
-  do {
-    if (std::abs(u_of(pick) - centre) >= most_extreme_gap - 1e-9) ++at_most;
-  } while (std::next_permutation(pick.begin(), pick.end()));
-  m.min_p = static_cast<double>(at_most) / static_cast<double>(total);
+  do gaps.push_back(std::abs(u_of(pick) - centre));
+  while (std::next_permutation(pick.begin(), pick.end()));
+  const double observed_gap = std::abs(m.u - centre);
+  const double widest = *std::max_element(gaps.begin(), gaps.end());
+  auto share_at_least = [&](double gap) {
+    const auto k =
+        std::count_if(gaps.begin(), gaps.end(), [&](double g) { return g >= gap - 1e-9; });
+    return static_cast<double>(k) / static_cast<double>(gaps.size());
+  };
+  m.p = share_at_least(observed_gap);
+  m.min_p = share_at_least(widest);  // only the most extreme arrangements count
   return m;
 }
 
