@@ -1,13 +1,16 @@
 // `squama bench sim|rollout ...`: benchmarks that print JSON.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/commands.h"
+#include "engine/bench/accuracy_bench.h"
 #include "engine/bench/rollout_bench.h"
 #include "engine/bench/sim_bench.h"
 #include "engine/io/data_dir.h"
 #include "engine/model/enum_names.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/util/user_error.h"
 
 namespace squama::app {
@@ -64,6 +67,43 @@ void add_bench_command(CLI::App& app) {
         ro->project.empty() ? (data_dir() / "projects/three_link_nav.toml").string() : ro->project;
     auto results = bench_rollout(project, ro->workers, ro->steps, ro->repeats, scales);
     fmt::print("{}\n", rollout_bench_json(results).dump(2));
+  });
+  struct AccuracyOptions {
+    std::vector<std::string> integrators{"implicit_euler", "rosenbrock2"};
+    std::vector<double> steps{0.001, 0.002, 0.004, 0.005};
+    std::vector<std::string> cases;
+    std::vector<std::string> projects;
+  };
+  auto ao = std::make_shared<AccuracyOptions>();
+  CLI::App* accuracy = bench->add_subcommand(
+      "accuracy", "COM and heading error after 10 s against ROS2 at 1/16 ms, per case and scheme");
+  accuracy->add_option("--integrators", ao->integrators, "Integrators")
+      ->check(CLI::IsMember(names(integrator_names())))->capture_default_str();
+  accuracy->add_option("--steps", ao->steps, "Time steps [s]")->capture_default_str();
+  accuracy->add_option("--cases", ao->cases, "Cases (default: all)");
+  accuracy->add_option("--project", ao->projects, "Also (or with --cases none: only) these projects' open-loop gaits");
+  accuracy->callback([ao] {
+    ScaleLibrary scales = ScaleLibrary::load(default_scales_dir());
+    std::vector<Scheme> schemes;
+    for (const std::string& name : ao->integrators)
+      for (double h : ao->steps) {
+        if (!(h > 0 && h <= 0.01)) throw UserError(fmt::format("--steps: {} is not within (0, 0.01] s", h));
+        schemes.push_back({value_of(integrator_names(), name, Integrator::implicit_euler), h});
+      }
+    nlohmann::json results = nlohmann::json::array();
+    std::vector<AccuracyCase> cases = accuracy_cases(scales);
+    for (const std::string& file : ao->projects) {
+      Project p = read_project(file, scales);
+      cases.push_back({p.name, p});
+      if (!ao->cases.empty()) ao->cases.push_back(p.name);
+    }
+    for (const AccuracyCase& c : cases) {
+      if (!ao->cases.empty() && std::find(ao->cases.begin(), ao->cases.end(), c.name) == ao->cases.end())
+        continue;
+      for (const AccuracyResult& r : measure_accuracy(c, schemes, scales)) results.push_back(accuracy_json(r));
+      fmt::print(stderr, "bench accuracy: {} done\n", c.name);
+    }
+    fmt::print("{}\n", nlohmann::json{{"results", results}}.dump(2));
   });
 }
 

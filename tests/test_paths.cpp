@@ -1,6 +1,7 @@
 #include "test_paths.h"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -28,7 +29,9 @@ std::string scales_dir() {
 }
 
 fs::path temp_dir(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("squama_test_" + name);
+  // One per process: ctest runs the test cases of one file (which share
+  // fixture names) in parallel processes.
+  fs::path p = fs::temp_directory_path() / ("squama_test_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p;

@@ -13,7 +13,7 @@ std::filesystem::path source_dir();
 std::filesystem::path project_path(const std::string& name);  // projects/<name>
 std::filesystem::path data_path(const std::string& rel);      // tests/data/<rel>
 std::filesystem::path squama_binary();
-std::filesystem::path temp_dir(const std::string& name);   // fresh, empty
+std::filesystem::path temp_dir(const std::string& name);   // fresh, empty, this process's own
 std::string scales_dir();                                  // scales/ of the source tree
 std::string shell_arg(const std::filesystem::path& path);  // one shell word, single-quoted
 

@@ -26,4 +26,10 @@ const NameTable<SimMode>& sim_mode_names() {
   return t;
 }
 
+const NameTable<Integrator>& integrator_names() {
+  static const NameTable<Integrator> t = {{Integrator::implicit_euler, "implicit_euler"},
+                                          {Integrator::rosenbrock2, "rosenbrock2"}};
+  return t;
+}
+
 }  // namespace squama

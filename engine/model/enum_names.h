@@ -19,6 +19,7 @@ const NameTable<TaskType>& task_type_names();    // none, open_loop, point_navig
 const NameTable<Wave>& wave_names();             // square, sine
 const NameTable<Objective>& objective_names();   // forward_distance, turning, rotation, displacement
 const NameTable<SimMode>& sim_mode_names();      // planar, contact
+const NameTable<Integrator>& integrator_names();  // implicit_euler, rosenbrock2
 
 // The file spelling of `value`.
 template <class E>

@@ -49,10 +49,15 @@ struct Joint {
 };
 
 enum class SimMode { planar, contact };
+// The fixed-step scheme (engine/sim/): implicit_euler is first order, one
+// force evaluation per step; rosenbrock2 is Verwer et al.'s ROS2 (second order
+// for any Jacobian, L-stable), two force evaluations on one factorization.
+enum class Integrator { implicit_euler, rosenbrock2 };
 
 struct SimulationSettings {
   SimMode mode = SimMode::planar;
-  double time_step = 1e-3;      // s
+  Integrator integrator = Integrator::implicit_euler;
+  double time_step = 1e-3;      // s, the integrator's step
   double control_rate = 2.0;    // Hz
   double duration = 10.0;       // s, default length of a simulation
   double gravity = 9.81;        // m/s^2

@@ -152,6 +152,9 @@ void read_simulation(TomlTable& root, Project& p, const ScaleLibrary& scales) {
   if (!t) return;
   SimulationSettings& s = p.sim;
   s.mode = value_of(sim_mode_names(), t->choice_or("mode", names(sim_mode_names()), "planar"), SimMode::planar);
+  s.integrator = value_of(integrator_names(),
+                          t->choice_or("integrator", names(integrator_names()), name_of(integrator_names(), s.integrator)),
+                          s.integrator);
   s.time_step = t->positive_or("time_step", s.time_step);
   if (s.time_step > 0.01 || s.time_step < 1e-5)
     t->fail("time_step", fmt::format("must be within 1e-5 .. 0.01 s (got {})", s.time_step));

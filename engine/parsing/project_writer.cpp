@@ -84,6 +84,7 @@ void write_settings(Out& o, const Project& p) {
   const SimulationSettings& s = p.sim;
   o.section("[simulation]");
   o.str("mode", name_of(sim_mode_names(), s.mode));
+  o.str("integrator", name_of(integrator_names(), s.integrator));
   const std::pair<const char*, double> numbers[] = {
       {"time_step", s.time_step},       {"control_rate", s.control_rate},
       {"duration", s.duration},         {"gravity", s.gravity},

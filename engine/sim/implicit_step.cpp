@@ -23,37 +23,18 @@ void implicit_step(const SimModel& model, SimState& s) {
     SimTK::Vector& servo = m.servo->upd_servo_state(st);
     for (int j = 0; j < nj; ++j) servo[j] = slew(servo[j], s.targets[j], model.servo(j).max_speed, h);
   }
-  // 2. Every force (friction, servo, gravity) at (q, u). M udot is the
-  //    generalized applied force minus the inertial (Coriolis) force, which
-  //    inverse dynamics with udot = 0 returns (negated) in O(n) -- cheaper
-  //    than realizing accelerations.
-  m.system.realize(st, Stage::Dynamics);
+  // 2. Every force (friction, servo, gravity) at (q, u).
+  generalized_force(model, s, s.rhs);
   const SimTK::Vector& u0 = st.getU();
-  m.matter.calcResidualForceIgnoringConstraints(st, m.system.getMobilityForces(st, Stage::Dynamics),
-                                                m.system.getRigidBodyForces(st, Stage::Dynamics), s.zero_udot,
-                                                s.residual);
   // 3. Implicit servo terms: with tau(q + h u+, u+) linearized,
   //    (M + h (d + h k) P) du = h (M udot - h k u)  on the joint coordinates.
   Eigen::MatrixXd& A = s.A;
-  Eigen::VectorXd& rhs = s.rhs;
-  if (model.contact_mode()) {
-    m.matter.calcM(st, s.M);
-    SQUAMA_ASSERT(s.M.hasContiguousData(), "mass matrix storage");
-    A = Eigen::Map<const Eigen::MatrixXd>(s.M.getContiguousScalarData(), n, n);
-  } else {
-    update_planar_kinematics(model, s);
-    planar_mass_matrix(s.inertia, s.origin, s.joint_world, s.joint_u, A, s.columns);
-  }
-  for (int r = 0; r < n; ++r) rhs[r] = -s.residual[r];
-  for (int j = 0; j < nj; ++j) {
-    ServoTorque t = m.servo->torque(st, j);
-    int k = m.joint_u[j];
-    A(k, k) += h * (t.implicit_d + h * t.implicit_k);
-    rhs[k] -= h * t.implicit_k * u0[k];
-  }
+  mass_matrix(model, s, A);
+  add_implicit_servo(model, h, s);
+  for (int j = 0; j < nj; ++j) s.rhs[m.joint_u[j]] -= h * s.stiffness[j] * u0[m.joint_u[j]];
   if (!model.contact_mode()) add_implicit_friction(model, h, s);
   s.lu.compute(A);
-  s.du.noalias() = s.lu.solve(rhs);
+  s.du.noalias() = s.lu.solve(s.rhs);
   // 4. Semi-implicit Euler: u+ = u + h du, q+ = q + h N(q) u+ (N = I for
   // Planar and Pin; contact mode's Free roots map angular velocity to
   // quaternion rates, normalized after the update).
@@ -82,6 +63,38 @@ void implicit_step(const SimModel& model, SimState& s) {
   }
   st.setTime(st.getTime() + h);
   ++s.steps;
+}
+
+void generalized_force(const SimModel& model, SimState& s, Eigen::VectorXd& f) {
+  const SimModelImpl& m = model.impl();
+  SimTK::State& st = s.state;
+  m.system.realize(st, Stage::Dynamics);
+  m.matter.calcResidualForceIgnoringConstraints(st, m.system.getMobilityForces(st, Stage::Dynamics),
+                                                m.system.getRigidBodyForces(st, Stage::Dynamics), s.zero_udot,
+                                                s.residual);
+  for (int r = 0; r < m.nu; ++r) f[r] = -s.residual[r];
+}
+
+void mass_matrix(const SimModel& model, SimState& s, Eigen::MatrixXd& M) {
+  const SimModelImpl& m = model.impl();
+  if (model.contact_mode()) {
+    m.matter.calcM(s.state, s.M);
+    SQUAMA_ASSERT(s.M.hasContiguousData(), "mass matrix storage");
+    M = Eigen::Map<const Eigen::MatrixXd>(s.M.getContiguousScalarData(), m.nu, m.nu);
+  } else {
+    update_planar_kinematics(model, s);
+    planar_mass_matrix(s.inertia, s.origin, s.joint_world, s.joint_u, M, s.columns);
+  }
+}
+
+void add_implicit_servo(const SimModel& model, double c, SimState& s) {
+  const SimModelImpl& m = model.impl();
+  for (int j = 0; j < model.joint_count(); ++j) {
+    ServoTorque t = m.servo->torque(s.state, j);
+    const int k = m.joint_u[j];
+    s.A(k, k) += c * (t.implicit_d + c * t.implicit_k);
+    s.stiffness[j] = t.implicit_k;
+  }
 }
 
 void update_planar_kinematics(const SimModel& model, SimState& s) {

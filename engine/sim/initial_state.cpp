@@ -33,6 +33,16 @@ void allocate_workspace(const SimModel& model, SimState& s) {
   for (SimTK::UIndex k : m.joint_u) s.joint_u.push_back(k);
   s.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m.nu);
   s.joint_world.resize(model.joint_count());
+  s.stiffness.assign(model.joint_count(), 0.0);
+  const int nq = s.state.getNQ();
+  s.M0.resize(m.nu, m.nu);
+  s.M1.resize(m.nu, m.nu);
+  s.lu_mass = Eigen::PartialPivLU<Eigen::MatrixXd>(m.nu);
+  for (Eigen::VectorXd* v : {&s.f1, &s.k1u, &s.k2u, &s.a1, &s.u0}) v->resize(m.nu);
+  for (Eigen::VectorXd* v : {&s.q0, &s.k1q, &s.k2q, &s.qs}) v->resize(nq);
+  s.setpoint0.assign(model.joint_count(), 0.0);
+  s.integral0.assign(model.joint_count(), 0.0);
+  s.k1i.assign(model.joint_count(), 0.0);
 }
 
 void set_initial_state(const SimModel& model, const std::vector<double>& orientation, SimState& s) {

@@ -35,6 +35,13 @@ struct SimState {
   std::vector<int> joint_u;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   std::vector<Vec2> joint_world;        // joint axis locations
+  std::vector<double> stiffness;        // per joint: the implicit servo stiffness of this step
+  // rosenbrock2 only: the stages and the state they start from
+  Eigen::MatrixXd M0, M1;               // mass matrices at both stages
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_mass;
+  Eigen::VectorXd f1, k1u, k2u, a1;     // nu
+  Eigen::VectorXd q0, u0, k1q, k2q, qs;  // nq, except u0 (nu); qs: scratch
+  std::vector<double> setpoint0, integral0, k1i;
 };
 
 }  // namespace squama

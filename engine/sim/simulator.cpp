@@ -7,6 +7,7 @@
 
 #include "engine/sim/implicit_step.h"
 #include "engine/sim/initial_state.h"
+#include "engine/sim/rosenbrock_step.h"
 #include "engine/sim/link_kinematics.h"
 #include "engine/sim/sim_model_impl.h"
 #include "engine/sim/sim_state.h"
@@ -41,7 +42,10 @@ void Simulator::set_targets(const std::vector<double>& targets) {
 
 void Simulator::step() {
   SimModel::Exclusive exclusive(*model_);
-  implicit_step(*model_, *s_);
+  if (model_->project().sim.integrator == Integrator::rosenbrock2)
+    rosenbrock2_step(*model_, *s_);
+  else
+    implicit_step(*model_, *s_);
   check_diverged(*model_, s_->state);
 }
 
