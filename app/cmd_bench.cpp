@@ -8,6 +8,7 @@
 #include "engine/bench/accuracy_bench.h"
 #include "engine/bench/rollout_bench.h"
 #include "engine/bench/sim_bench.h"
+#include "engine/bench/train_bench.h"
 #include "engine/io/data_dir.h"
 #include "engine/model/enum_names.h"
 #include "engine/parsing/project_reader.h"
@@ -23,6 +24,8 @@ void add_bench_command(CLI::App& app) {
     std::string mode = "planar";
     double seconds = 10.0;
     int repeats = 3;
+    std::string integrator = "implicit_euler";
+    double time_step = 0.001;
   };
   auto opt = std::make_shared<SimOptions>();
   CLI::App* sim = bench->add_subcommand("sim", "Simulation speed of the benchmark chain robot");
@@ -33,13 +36,19 @@ void add_bench_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)->capture_default_str();
   sim->add_option("--repeats", opt->repeats, "Runs per link count (median reported)")
       ->check(CLI::PositiveNumber)->capture_default_str();
+  sim->add_option("--integrator", opt->integrator, "implicit_euler or rosenbrock2")
+      ->check(CLI::IsMember(names(integrator_names())))->capture_default_str();
+  sim->add_option("--time-step", opt->time_step, "Integrator step [s]")
+      ->check(CLI::Range(1e-5, 0.01))->capture_default_str();
   sim->callback([opt] {
     ScaleLibrary scales = ScaleLibrary::load(default_scales_dir());
     nlohmann::json results = nlohmann::json::array();
     for (int n : opt->links) {
       if (n < 1) throw UserError("--links: each link count must be >= 1");
       SimMode mode = value_of(sim_mode_names(), opt->mode, SimMode::planar);
-      results.push_back(bench_json(bench_sim(n, mode, opt->seconds, opt->repeats, scales)));
+      const SimBenchScheme scheme{value_of(integrator_names(), opt->integrator, Integrator::implicit_euler),
+                                  opt->time_step};
+      results.push_back(bench_json(bench_sim(n, mode, opt->seconds, opt->repeats, scales, scheme)));
       fmt::print(stderr, "bench sim: {} links done\n", n);
     }
     fmt::print("{}\n", nlohmann::json{{"results", results}}.dump(2));
@@ -67,6 +76,26 @@ void add_bench_command(CLI::App& app) {
         ro->project.empty() ? (data_dir() / "projects/three_link_nav.toml").string() : ro->project;
     auto results = bench_rollout(project, ro->workers, ro->steps, ro->repeats, scales);
     fmt::print("{}\n", rollout_bench_json(results).dump(2));
+  });
+  struct TrainOptions {
+    std::vector<int> workers{1, 2};
+    int iterations = 3;
+    std::string project;
+  };
+  auto to = std::make_shared<TrainOptions>();
+  CLI::App* train = bench->add_subcommand(
+      "train", "Training speed: full PPO iterations (rollout + update) on projects/three_link_nav.toml");
+  train->add_option("--workers", to->workers, "Worker counts")->capture_default_str();
+  train->add_option("--iterations", to->iterations, "PPO iterations of 2048 control steps per worker count")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  train->add_option("--project", to->project, "Project (default: projects/three_link_nav.toml)");
+  train->callback([to] {
+    for (int w : to->workers)
+      if (w < 1) throw UserError("--workers: each worker count must be >= 1");
+    ScaleLibrary scales = ScaleLibrary::load(default_scales_dir());
+    std::string project =
+        to->project.empty() ? (data_dir() / "projects/three_link_nav.toml").string() : to->project;
+    fmt::print("{}\n", train_bench_json(bench_train(project, to->workers, to->iterations, scales)).dump(2));
   });
   struct AccuracyOptions {
     std::vector<std::string> integrators{"implicit_euler", "rosenbrock2"};

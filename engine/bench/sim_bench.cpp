@@ -2,17 +2,21 @@
 
 #include <algorithm>
 
+#include "engine/bench/accuracy_bench.h"
 #include "engine/model/chain_robot.h"
 #include "engine/model/enum_names.h"
 #include "engine/task/open_loop_run.h"
 
 namespace squama {
 
-SimBenchResult bench_sim(int links, SimMode mode, double seconds, int repeats, const ScaleLibrary& scales) {
+SimBenchResult bench_sim(int links, SimMode mode, double seconds, int repeats, const ScaleLibrary& scales,
+                         const SimBenchScheme& scheme) {
   ChainSpec spec;
   spec.links = links;
   Project p = make_chain_robot(spec);
   p.sim.mode = mode;
+  p.sim.integrator = scheme.integrator;
+  p.sim.time_step = scheme.time_step;
   SimModel model(p, scales);
   std::vector<double> wall;
   SimBenchResult r;
@@ -32,6 +36,10 @@ SimBenchResult bench_sim(int links, SimMode mode, double seconds, int repeats, c
   r.us_per_step = 1e6 * median / steps;
   r.us_per_sim_ms = 1e6 * median / (seconds * 1e3);
   r.realtime_factor = seconds / median;
+  r.integrator = scheme.integrator;
+  const AccuracyResult a = measure_accuracy({"bench", p, seconds}, {{scheme.integrator, scheme.time_step}}, scales)[0];
+  r.com_error = a.com_error;
+  r.heading_error_deg = a.heading_error_deg;
   return r;
 }
 
@@ -41,6 +49,9 @@ nlohmann::json bench_json(const SimBenchResult& r) {
           {"us_per_step", r.us_per_step},
           {"us_per_sim_ms", r.us_per_sim_ms},
           {"time_step", r.time_step},
+          {"integrator", name_of(integrator_names(), r.integrator)},
+          {"com_error", r.com_error},
+          {"heading_error_deg", r.heading_error_deg},
           {"realtime_factor", r.realtime_factor},
           {"com_displacement_m", r.com_displacement},
           {"repeats", r.repeats}};

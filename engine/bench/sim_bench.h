@@ -17,11 +17,20 @@ struct SimBenchResult {
   double realtime_factor = 0.0;   // simulated seconds per wall second
   double com_displacement = 0.0;  // m
   double time_step = 0.0;
+  Integrator integrator = Integrator::implicit_euler;
   int repeats = 0;
+  // Beside the speed, the accuracy of the same run against ROS2 at 1/16 ms
+  // (bench/accuracy_bench.h): COM displacement (relative) and final heading.
+  double com_error = 0.0, heading_error_deg = 0.0;
 };
 
-SimBenchResult bench_sim(int links, SimMode mode, double seconds, int repeats,
-                         const ScaleLibrary& scales);
+struct SimBenchScheme {
+  Integrator integrator = Integrator::implicit_euler;
+  double time_step = 1e-3;  // s
+};
+
+SimBenchResult bench_sim(int links, SimMode mode, double seconds, int repeats, const ScaleLibrary& scales,
+                         const SimBenchScheme& scheme = {});
 nlohmann::json bench_json(const SimBenchResult& r);
 
 }  // namespace squama

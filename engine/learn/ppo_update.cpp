@@ -1,6 +1,7 @@
 #include "engine/learn/ppo_update.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 
@@ -50,10 +51,13 @@ IterationStats ppo_iteration(PpoState& st, std::vector<EnvSlot>& slots, const Pp
   const double frac = cfg.anneal_lr ? 1.0 - double(st.iteration) / iterations : 1.0;
   out.learning_rate = frac * cfg.learning_rate;
 
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
   RolloutBuffer& b = x.buffer;
   collect_rollout(slots, st.ac, st.obs_norm, st.rewards, {cfg.steps_per_env, workers, cfg.gamma},
                   b);
   const int n = b.envs * b.steps;
+  const auto t1 = Clock::now();
   st.obs_norm.update(b.raw_obs);
   st.rewards.stats.update(b.raw_return.transpose());
 
@@ -90,6 +94,8 @@ IterationStats ppo_iteration(PpoState& st, std::vector<EnvSlot>& slots, const Pp
   }
   st.iteration += 1;
   st.control_steps += n;
+  out.rollout_seconds = std::chrono::duration<double>(t1 - t0).count();
+  out.update_seconds = std::chrono::duration<double>(Clock::now() - t1).count();
   return out;
 }
 

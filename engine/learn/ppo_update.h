@@ -33,6 +33,8 @@ struct IterationStats {
   PpoLossParts loss;  // of the last minibatch
   double learning_rate = 0;
   double grad_norm = 0;  // before clipping, last minibatch
+  // Wall time (diagnostics only: no result depends on them).
+  double rollout_seconds = 0, update_seconds = 0;
 };
 
 struct PpoScratch {
