@@ -22,3 +22,15 @@ add_executable(squama ${SQUAMA_APP_SOURCES})
 set_target_properties(squama PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(squama PRIVATE squama_engine squama_fabrication squama_gui CLI11::CLI11 squama_warnings)
 target_compile_definitions(squama PRIVATE SQUAMA_DATA_DIR="${SQUAMA_DATA_DIR}")
+
+# Open MPI (optional: libopenmpi-dev, installed by scripts/setup): `squama
+# train` spreads its environments over the ranks of mpirun / srun. Without it
+# the binary is single-process.
+# The C API from C++ (MPI_CXX_SKIP_MPICXX: not the removed C++ bindings).
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_compile_definitions(squama PRIVATE SQUAMA_HAVE_MPI)
+  target_link_libraries(squama PRIVATE MPI::MPI_CXX)
+endif()
+set(SQUAMA_HAVE_MPI ${MPI_CXX_FOUND} PARENT_SCOPE)

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/job_processes.h"
 #include "engine/io/data_dir.h"
 #include "engine/parsing/project_writer.h"
 #include "engine/io/run_manifest.h"
@@ -62,20 +63,26 @@ void add_train_command(CLI::App& app) {
     o.observation_layout = p.observation_layout();
     o.eval_extra = {{"project", opt->project}, {"train_seed", opt->seed}};
     o.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
-    fmt::print(stderr, "training {}: {} iterations of {} control steps on {} workers\n",
-                 opt->project, cfg.iterations(), cfg.batch(), o.workers);
+    o.group = job_processes();
+    const bool writer = rank_of(o.group) == 0;
+    if (writer)
+      fmt::print(stderr, "training {}: {} iterations of {} control steps on {} process(es) x {} workers\n",
+                 opt->project, cfg.iterations(), cfg.batch(), ranks_of(o.group), o.workers);
     // The project as trained (design applied): `squama render DIR`, `squama gui DIR`;
     // and the run manifest, completed when the run finishes.
-    write_project(p.project, opt->out + "/project.toml");
+    if (writer) write_project(p.project, opt->out + "/project.toml");
     const auto t0 = std::chrono::steady_clock::now();
     RunManifest manifest{"train", "ppo", opt->project, opt->seed, o.workers, cfg.total_steps};
-    manifest.extra = {{"orientation_deg", to_degrees(p.project.design.orientation)}, {"resumed", opt->resume}};
-    write_run_manifest(opt->out, manifest);
+    manifest.extra = {{"orientation_deg", to_degrees(p.project.design.orientation)},
+                      {"resumed", opt->resume},
+                      {"processes", ranks_of(o.group)}};
+    if (writer) write_run_manifest(opt->out, manifest);
     TrainRunResult r = train_run(
         cfg, [&p] { return p.make_env(); }, o);
     manifest.finished = r.finished;
     manifest.eval_control_steps = r.eval.control_steps;
     manifest.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!writer) return;
     write_run_manifest(opt->out, manifest);
     fmt::print("eval: {}\n", nav_summary_line(r.eval.summary));
     fmt::print("wrote {}/policy.json, curves.csv, eval.json, checkpoint.json, project.toml, run.json\n", opt->out);

@@ -5,10 +5,12 @@
 #include <exception>
 
 #include "app/commands.h"
+#include "app/job_processes.h"
 #include "engine/util/check.h"
 #include "engine/util/user_error.h"
 
 int main(int argc, char** argv) {
+  squama::app::JobProcesses processes(argc, argv);
   CLI::App app{
       "squama - design robots that move with anisotropic friction (simulate, co-optimize, "
       "fabricate)"};
@@ -43,9 +45,11 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const squama::UserError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
+    squama::app::abort_job(2);
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "internal error: {}\n", e.what());
+    squama::app::abort_job(1);
     return 1;
   }
   return 0;

@@ -27,6 +27,9 @@ endfunction()
 
 squama_test_executable(squama_engine_tests engine squama_engine tomlplusplus::tomlplusplus)  # toml++: io/toml_table_test
 squama_test_executable(squama_app_tests app squama_engine squama_gui)
+if(SQUAMA_HAVE_MPI)  # app/CMakeLists.txt: tests/app/mpi_cli_test.cpp runs mpirun
+  target_compile_definitions(squama_app_tests PRIVATE SQUAMA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 squama_test_executable(squama_fabrication_tests fabrication squama_fabrication)
 
 # Layers only point down (a script over the sources; it checks itself first).

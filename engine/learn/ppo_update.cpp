@@ -45,7 +45,7 @@ void gather(const RolloutBuffer& b, const std::vector<int>& order, int from, int
 }  // namespace
 
 IterationStats ppo_iteration(PpoState& st, std::vector<EnvSlot>& slots, const PpoConfig& cfg,
-                             int workers, PpoScratch& x) {
+                             int workers, PpoScratch& x, const ProcessGroup* group) {
   IterationStats out;
   const int iterations = std::max(1, cfg.iterations());
   const double frac = cfg.anneal_lr ? 1.0 - double(st.iteration) / iterations : 1.0;
@@ -54,7 +54,7 @@ IterationStats ppo_iteration(PpoState& st, std::vector<EnvSlot>& slots, const Pp
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   RolloutBuffer& b = x.buffer;
-  collect_rollout(slots, st.ac, st.obs_norm, st.rewards, {cfg.steps_per_env, workers, cfg.gamma},
+  collect_rollout(slots, st.ac, st.obs_norm, st.rewards, {cfg.steps_per_env, workers, cfg.gamma, group},
                   b);
   const int n = b.envs * b.steps;
   const auto t1 = Clock::now();

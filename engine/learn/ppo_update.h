@@ -45,7 +45,10 @@ struct PpoScratch {
   std::vector<int> order;
 };
 
+// With a process group, every rank calls it with the same state and slots;
+// each steps its block of environments (RolloutSettings::group) and all take
+// the same update.
 IterationStats ppo_iteration(PpoState& state, std::vector<EnvSlot>& slots, const PpoConfig& cfg,
-                             int workers, PpoScratch& scratch);
+                             int workers, PpoScratch& scratch, const ProcessGroup* group = nullptr);
 
 }  // namespace squama

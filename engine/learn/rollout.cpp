@@ -4,6 +4,7 @@
 #include <exception>
 #include <thread>
 
+#include "engine/util/byte_pack.h"
 #include "engine/util/check.h"
 
 namespace squama {
@@ -92,6 +93,63 @@ void roll_env(EnvSlot& slot, int e, const ActorCritic& ac, const ObsNormalizer& 
   }
 }
 
+// Rank r's environments: [first_env(E, R, r), first_env(E, R, r + 1)).
+int first_env(int envs, int ranks, int rank) { return int(long(envs) * rank / ranks); }
+
+void pack_env(const RolloutBuffer& b, const EnvSlot& slot, const std::vector<EpisodeRecord>& episodes, int e,
+              BytePacker& out) {
+  const int T = b.steps, at = e * T;
+  out.put(b.raw_obs.col(at).data(), size_t(b.raw_obs.rows()) * T);
+  out.put(b.obs.col(at).data(), size_t(b.obs.rows()) * T);
+  out.put(b.actions.col(at).data(), size_t(b.actions.rows()) * T);
+  for (const Eigen::VectorXd* v : {&b.logp, &b.value, &b.reward, &b.raw_return}) out.put(v->data() + at, T);
+  for (int t = 0; t < T; ++t) out.put(b.done[at + t]);
+  out.put(b.last_value[e]);
+  out.put(int(episodes.size()));
+  for (const EpisodeRecord& r : episodes) {
+    out.put(r.episode_return);
+    out.put(r.metrics.seconds);
+    out.put(r.metrics.diverged);
+    out.put(int(r.metrics.sums.size()));
+    out.put(r.metrics.sums.data(), r.metrics.sums.size());
+  }
+  out.put(slot.task_rng.state());
+  out.put(slot.noise_rng.state());
+}
+
+void unpack_env(ByteUnpacker& in, int e, RolloutBuffer& b, EnvSlot& slot, std::vector<EpisodeRecord>& episodes) {
+  const int T = b.steps, at = e * T;
+  in.get(b.raw_obs.col(at).data(), size_t(b.raw_obs.rows()) * T);
+  in.get(b.obs.col(at).data(), size_t(b.obs.rows()) * T);
+  in.get(b.actions.col(at).data(), size_t(b.actions.rows()) * T);
+  for (Eigen::VectorXd* v : {&b.logp, &b.value, &b.reward, &b.raw_return}) in.get(v->data() + at, T);
+  for (int t = 0; t < T; ++t) b.done[at + t] = in.get<unsigned char>();
+  b.last_value[e] = in.get<double>();
+  episodes.resize(in.get<int>());
+  for (EpisodeRecord& r : episodes) {
+    r.episode_return = in.get<double>();
+    r.metrics.seconds = in.get<double>();
+    r.metrics.diverged = in.get<bool>();
+    r.metrics.sums.resize(in.get<int>());
+    in.get(r.metrics.sums.data(), r.metrics.sums.size());
+  }
+  slot.task_rng.set_state(in.get<Rng::State>());
+  slot.noise_rng.set_state(in.get<Rng::State>());
+}
+
+// Every rank's block to every rank (its own included: the same bytes back).
+void share_blocks(const ProcessGroup& group, std::vector<EnvSlot>& slots, RolloutBuffer& b,
+                  std::vector<EnvScratch>& scratch) {
+  const int envs = b.envs, ranks = group.size(), rank = group.rank();
+  BytePacker mine;
+  for (int e = first_env(envs, ranks, rank); e < first_env(envs, ranks, rank + 1); ++e)
+    pack_env(b, slots[e], scratch[e].episodes, e, mine);
+  const std::string all = group.allgather(mine.bytes());
+  ByteUnpacker in(all);
+  for (int e = 0; e < envs; ++e) unpack_env(in, e, b, slots[e], scratch[e].episodes);
+  SQUAMA_ASSERT(in.done(), "every rank's rollout block read to its end");
+}
+
 }  // namespace
 
 void collect_rollout(std::vector<EnvSlot>& slots, const ActorCritic& ac,
@@ -110,10 +168,13 @@ void collect_rollout(std::vector<EnvSlot>& slots, const ActorCritic& ac,
   buf.last_value = Eigen::VectorXd::Zero(envs);
   buf.done.assign(n, 0);
   std::vector<EnvScratch> scratch(envs);
-  parallel_blocks(envs, s.workers, [&](int begin, int end) {
-    for (int e = begin; e < end; ++e)
+  const int ranks = ranks_of(s.group), rank = rank_of(s.group);
+  const int first = first_env(envs, ranks, rank), last = first_env(envs, ranks, rank + 1);
+  parallel_blocks(last - first, s.workers, [&](int begin, int end) {
+    for (int e = first + begin; e < first + end; ++e)
       roll_env(slots[e], e, ac, obs_norm, rewards, s, buf, scratch[e]);
   });
+  if (ranks > 1) share_blocks(*s.group, slots, buf, scratch);
   buf.episodes.clear();
   for (auto& x : scratch)
     buf.episodes.insert(buf.episodes.end(), x.episodes.begin(), x.episodes.end());

@@ -22,6 +22,7 @@
 #include "engine/learn/actor_critic.h"
 #include "engine/learn/running_stats.h"
 #include "engine/task/environment.h"
+#include "engine/util/process_group.h"
 
 namespace squama {
 
@@ -51,10 +52,18 @@ struct RolloutSettings {
   int steps_per_env = 256;
   int workers = 1;
   double gamma = 0.99;
+  // Over several processes (MPI ranks), rank r steps the contiguous block of
+  // environments [E r / R, E (r + 1) / R) on its workers; then every rank
+  // receives every block (samples, episodes and the environments' random
+  // streams), so the buffer and the slots' streams are bit-identical to a
+  // single process's and every rank's learner takes the same update.
+  const ProcessGroup* group = nullptr;
 };
 
 // Fills `buf` (resized as needed) with one rollout of every slot, sampling
-// actions from the Gaussian policy. Advantages are not computed here.
+// actions from the Gaussian policy. Advantages are not computed here. Every
+// process of settings.group calls it with the same slots, networks and
+// normalizers.
 void collect_rollout(std::vector<EnvSlot>& slots, const ActorCritic& ac,
                      const ObsNormalizer& obs_norm, const RewardScaler& rewards,
                      const RolloutSettings& settings, RolloutBuffer& buf);

@@ -33,21 +33,22 @@ TrainRunResult train_run(const PpoConfig& cfg,
         policy_json(st.ac, st.obs_norm, opt.action, opt.observation_layout).dump(1) + "\n");
   };
   PpoScratch scratch;
+  const bool writer = rank_of(opt.group) == 0;
   const int iterations = cfg.iterations();
   int done_here = 0;
   while (st.iteration < iterations && (opt.stop_after <= 0 || done_here < opt.stop_after)) {
     const auto t0 = std::chrono::steady_clock::now();
-    IterationStats it = ppo_iteration(st, slots, cfg, opt.workers, scratch);
+    IterationStats it = ppo_iteration(st, slots, cfg, opt.workers, scratch, opt.group);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++done_here;
     const TaskSummary& n = it.summary;
     out.curves.push_back({st.iteration, st.control_steps, n.mean_return, n.metrics, n.episodes, wall});
-    if (!opt.out_dir.empty()) {
+    if (writer && !opt.out_dir.empty()) {
       write_file_atomic(dir / "curves.csv", curves_csv(out.curves));
       write_policy();
       write_file_atomic(ckpt, checkpoint_json(cfg, st, slots, out.curves, wall).dump() + "\n");
     }
-    if (opt.progress) {
+    if (writer && opt.progress) {
       const double eta = wall / st.iteration * (iterations - st.iteration);
       opt.progress(
           fmt::format("iter {}/{}  steps {}  {}  lr {:.2e}  wall {:.0f} s  ETA {:.0f} s", st.iteration,
@@ -59,7 +60,7 @@ TrainRunResult train_run(const PpoConfig& cfg,
   Policy policy{st.ac, st.obs_norm, opt.action};
   std::unique_ptr<Environment> env = make_env();
   out.eval = evaluate(*env, deterministic_policy(policy), opt.eval_episodes, opt.eval_seed);
-  if (!opt.out_dir.empty()) {
+  if (writer && !opt.out_dir.empty()) {
     write_policy();
     nlohmann::json e = task_summary_json(out.eval.summary);
     e["policy"] = "deterministic (actor mean)";

@@ -27,6 +27,9 @@ struct TrainRunOptions {
   nlohmann::json eval_extra = nlohmann::json::object();  // merged into eval.json
   std::function<void(const std::string&)> progress;      // one line per iteration
   int stop_after = 0;  // > 0: stop after this many iterations of this call (tests)
+  // Several processes (MPI): each steps its block of environments, all learn
+  // the same; only rank 0 writes files and progress.
+  const ProcessGroup* group = nullptr;
 };
 
 struct TrainRunResult {

@@ -1,0 +1,99 @@
+// `squama train` under mpirun: the ranks split the environments and the run
+// is bit-identical to one process (policy, checkpoint with every
+// environment's random streams, evaluation), except wall times. Built only
+// when CMake found MPI (scripts/setup installs it; CI runs this).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "engine/util/atomic_file.h"
+#include "test_paths.h"
+
+#ifdef SQUAMA_MPIEXEC
+
+using squama::test::run_command;
+using squama::test::run_squama;
+using squama::test::shell_arg;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The document with every wall-time entry removed.
+nlohmann::json without_wall(nlohmann::json j) {
+  if (j.is_object()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (auto& [k, v] : j.items())
+      if (k.find("wall") == std::string::npos) out[k] = without_wall(v);
+    return out;
+  }
+  if (j.is_array()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (auto& v : j) out.push_back(without_wall(v));
+    return out;
+  }
+  return j;
+}
+
+nlohmann::json read(const fs::path& p) { return nlohmann::json::parse(squama::read_file(p)); }
+
+// The checkpoint without wall times (its curve rows end with one).
+nlohmann::json checkpoint(const fs::path& dir) {
+  nlohmann::json j = without_wall(read(dir / "checkpoint.json"));
+  for (auto& row : j.at("curves")) row.erase(row.size() - 1);
+  return j;
+}
+
+// curves.csv without its last column, wall_seconds.
+std::string curves(const fs::path& dir) {
+  std::string out, line;
+  std::istringstream in(squama::read_file(dir / "curves.csv"));
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+std::string train_args(const fs::path& out, int workers) {
+  return "train " + shell_arg(squama::test::data_path("projects/tiny_nav.toml")) +
+         " --steps 4096 --seed 5 --eval-episodes 2 --workers " + std::to_string(workers) + " --out " +
+         shell_arg(out);
+}
+
+}  // namespace
+
+TEST_CASE("mpi: train on 2 and on 3 ranks gives the single process's bits") {
+  const fs::path one = squama::test::temp_dir("mpi_one");
+  auto r = run_squama(train_args(one, 1));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  for (const auto& [ranks, workers] : {std::pair{2, 1}, std::pair{3, 2}}) {
+    const fs::path many = squama::test::temp_dir("mpi_" + std::to_string(ranks));
+    auto m = run_command(std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " +
+                         std::to_string(ranks) + " " + shell_arg(SQUAMA_BINARY) + " " +
+                         train_args(many, workers));
+    INFO(ranks << " ranks x " << workers << " workers: " << m.output);
+    REQUIRE(m.exit_code == 0);
+    CHECK(squama::read_file(one / "policy.json") == squama::read_file(many / "policy.json"));
+    CHECK(checkpoint(one) == checkpoint(many));
+    CHECK(curves(one) == curves(many));
+    CHECK(without_wall(read(one / "eval.json")) == without_wall(read(many / "eval.json")));
+    CHECK(read(many / "run.json")["processes"] == ranks);
+    // One writer: rank 0 alone printed the summary line.
+    size_t lines = 0;
+    for (size_t at = m.output.find("wrote "); at != std::string::npos; at = m.output.find("wrote ", at + 1))
+      ++lines;
+    CHECK(lines == 1);
+  }
+}
+
+TEST_CASE("mpi: a bad project on every rank is exit 2 with the file named, not a hang") {
+  const fs::path out = squama::test::temp_dir("mpi_bad");
+  auto m = run_command(std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
+                       shell_arg(SQUAMA_BINARY) + " train " + shell_arg(out / "missing.toml") +
+                       " --steps 2048 --out " + shell_arg(out / "run"));
+  INFO(m.output);
+  CHECK(m.exit_code != 0);
+  CHECK(m.output.find("missing.toml") != std::string::npos);
+}
+
+#endif
