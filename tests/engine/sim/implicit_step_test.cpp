@@ -36,9 +36,11 @@ TEST_CASE("simulator: with no actuation and initial velocities kinetic energy ne
   CHECK(ke < 1e-4);  // friction brought it (nearly) to rest within 3 s
 }
 
-TEST_CASE("simulator: servos track a held reference within the joint limits") {
+TEST_CASE("simulator: servos track a held reference within the joint limits, with either integrator") {
   Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
   p.task.type = TaskType::none;
+  const Integrator integrator = GENERATE(Integrator::implicit_euler, Integrator::rosenbrock2);
+  p.sim.integrator = integrator;
   SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   sim.set_targets({deg_to_rad(45), deg_to_rad(-170)});  // the second is clamped to -120 deg

@@ -1,14 +1,12 @@
 // sim/rosenbrock_step: ROS2 is second order where the friction is smooth
-// (isotropic scales), and it tracks servo references as implicit Euler does.
-// Where it is not (anisotropic scales) is bench/accuracy_bench's concern.
+// (isotropic scales); implicit_step_test holds both integrators' servo
+// tracking. Where it is not (anisotropic scales) is bench/accuracy_bench's concern.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
 #include "engine/model/chain_robot.h"
-#include "engine/parsing/project_reader.h"
 #include "engine/sim/simulator.h"
-#include "engine/util/angles.h"
 #include "scale_library_fixture.h"
 
 using namespace squama;
@@ -54,18 +52,4 @@ TEST_CASE("rosenbrock2: on smooth (isotropic) friction the error falls 4x per ha
   INFO("ROS2 " << ros[0] << " -> " << ros[2] << " m; implicit Euler " << euler[0] << " -> " << euler[2] << " m");
   CHECK(ros[0] / ros[2] > 7.0);
   CHECK(euler[0] / euler[2] < 5.0);
-}
-
-TEST_CASE("rosenbrock2: servos track a held reference within the joint limits") {
-  Project p = read_project(test::project_path("three_link_square_rearward.toml").string(), test::shipped_scales());
-  p.task.type = TaskType::none;
-  p.sim.integrator = Integrator::rosenbrock2;
-  SimModel model(p, test::shipped_scales());
-  Simulator sim(model);
-  sim.set_targets({deg_to_rad(45), deg_to_rad(-170)});  // the second is clamped to -120 deg
-  sim.run(2000);
-  std::vector<double> q;
-  sim.joint_angles(q);
-  CHECK(q[0] == Approx(deg_to_rad(45)).margin(deg_to_rad(2)));
-  CHECK(q[1] == Approx(deg_to_rad(-120)).margin(deg_to_rad(2)));
 }
