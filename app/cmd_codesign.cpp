@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/job_processes.h"
 #include "engine/design/codesign.h"
 #include "engine/design/codesign_problem.h"
 #include "engine/io/data_dir.h"
@@ -72,8 +73,11 @@ void add_codesign_command(CLI::App& app) {
     c.proposer.timeout_s = p.optimizer.external_timeout;
     c.proposer.problem = codesign_problem_json(p, scales);
     c.observation_layout = nav.observation_layout();
-    c.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
-    fmt::print(stderr, "codesign {}: {}, {} designs x {} PPO iterations + {} warm-up ({} control steps) on {} workers\n",
+    c.group = job_processes();
+    const bool writer = rank_of(c.group) == 0;  // the other ranks print nothing
+    if (writer) c.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+    if (writer)
+      fmt::print(stderr, "codesign {}: {}, {} designs x {} PPO iterations + {} warm-up ({} control steps) on {} workers\n",
                  o->project, c.method, c.designs, c.ppo_iterations_per_design, c.warmup_iterations,
                  (static_cast<long long>(c.designs) * c.ppo_iterations_per_design + c.warmup_iterations) * c.ppo.batch(),
                  c.workers);
@@ -84,7 +88,7 @@ void add_codesign_command(CLI::App& app) {
     const DesignRecord& best = r.history[static_cast<size_t>(r.best)];
     Project best_project = p;
     best_project.design.orientation = best.orientation;
-    write_project(best_project, o->out + "/project.toml");
+    if (writer) write_project(best_project, o->out + "/project.toml");
     RunManifest manifest{"codesign", c.method, o->project, c.ppo.seed, c.workers, r.history.back().control_steps,
                          r.history.back().eval_control_steps, r.finished};
     manifest.extra = {{"designs", static_cast<int>(r.history.size())},
@@ -93,10 +97,13 @@ void add_codesign_command(CLI::App& app) {
     if (r.finished) {
       const TaskSummary e =
           codesign_final_eval([&nav](const std::vector<double>& d) { return nav.make_env(d); }, c, r);
-      fmt::print("best design (round {}): {} deg; 16-episode eval: {}\n", best.round,
+      if (writer)
+        fmt::print("best design (round {}): {} deg; 16-episode eval: {}\n", best.round,
                  nlohmann::json(to_degrees(best.orientation)).dump(), nav_summary_line(e));
     }
     manifest.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    manifest.extra["processes"] = ranks_of(c.group);
+    if (!writer) return;
     write_run_manifest(o->out, manifest);
     fmt::print("start design: eval return {:.3f}, net speed {:.4f} m/s; best (round {}): return {:.3f}, net speed {:.4f} m/s\n",
                 start.score, start.eval["net_speed_m_s"], best.round, r.history.back().best_score,

@@ -38,6 +38,8 @@ DesignRunResult run_codesign(const Project& p, const DesignEnvFactory& make_env,
   const CodesignMethodInfo& info = codesign_method(o.method, "method");
   const std::string method_name = info.name;
   if (o.designs < 1) throw UserError("designs: must be at least 1");
+  if (ranks_of(o.group) > 1 && o.method == "command")
+    throw UserError("--method command runs one external proposer per run: launch it without mpirun");
   if (o.ppo_iterations_per_design < 1) throw UserError("[optimizer] ppo_iterations_per_design: must be at least 1");
   const FreeLinks free(p);
   if (free.empty() && info.method != CodesignMethod::fixed_rl)
@@ -205,7 +207,7 @@ DesignRunResult run_codesign(const Project& p, const DesignEnvFactory& make_env,
       st = make_ppo_state(cfg, observations, actions, design_inputs);
       st.control_steps = train_steps;
     }
-    for (int k = 0; k < iterations; ++k) ppo_iteration(st, slots, cfg, o.workers, scratch);
+    for (int k = 0; k < iterations; ++k) ppo_iteration(st, slots, cfg, o.workers, scratch, o.group);
     train_steps = st.control_steps;
     iterations_here += iterations;
     const Evaluation ev = score_design(d);

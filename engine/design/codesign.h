@@ -22,6 +22,8 @@
 // identical to an uninterrupted run.
 #pragma once
 
+#include "engine/util/process_group.h"
+
 #include <functional>
 #include <memory>
 #include <utility>
@@ -56,6 +58,11 @@ struct CodesignOptions {
   nlohmann::json observation_layout = nlohmann::json::array();
   std::function<void(const std::string&)> progress;  // one line per round
   int stop_after = 0;  // > 0: stop after this many rounds of this call (tests)
+  // Several processes (MPI): each steps its block of every rollout's
+  // environments (learn/rollout.h); every rank runs the same loop and writes
+  // the same files (atomically, by renames), so the run is the same as one
+  // process's. Not with method "command" (one external proposer per run).
+  const ProcessGroup* group = nullptr;
 };
 
 using DesignEnvFactory = std::function<std::unique_ptr<Environment>(const std::vector<double>& orientation)>;

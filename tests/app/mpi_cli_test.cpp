@@ -45,10 +45,10 @@ nlohmann::json checkpoint(const fs::path& dir) {
   return j;
 }
 
-// curves.csv without its last column, wall_seconds.
-std::string curves(const fs::path& dir) {
+// A CSV without its last column (curves.csv, design_history.csv: wall_seconds).
+std::string without_last_column(const fs::path& file) {
   std::string out, line;
-  std::istringstream in(squama::read_file(dir / "curves.csv"));
+  std::istringstream in(squama::read_file(file));
   while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
   return out;
 }
@@ -75,7 +75,7 @@ TEST_CASE("mpi: train on 2 and on 3 ranks gives the single process's bits") {
     REQUIRE(m.exit_code == 0);
     CHECK(squama::read_file(one / "policy.json") == squama::read_file(many / "policy.json"));
     CHECK(checkpoint(one) == checkpoint(many));
-    CHECK(curves(one) == curves(many));
+    CHECK(without_last_column(one / "curves.csv") == without_last_column(many / "curves.csv"));
     CHECK(without_wall(read(one / "eval.json")) == without_wall(read(many / "eval.json")));
     CHECK(read(many / "run.json")["processes"] == ranks);
     // One writer: rank 0 alone printed the summary line.
@@ -84,6 +84,24 @@ TEST_CASE("mpi: train on 2 and on 3 ranks gives the single process's bits") {
       ++lines;
     CHECK(lines == 1);
   }
+}
+
+TEST_CASE("mpi: codesign on 2 ranks gives the single process's designs and policies") {
+  const std::string args = "codesign " + shell_arg(squama::test::data_path("projects/tiny_nav.toml")) +
+                           " --designs 3 --ppo-iterations 1 --eval-episodes 1 --seed 3 --workers 1 --out ";
+  const fs::path one = squama::test::temp_dir("mpi_codesign_one"), many = squama::test::temp_dir("mpi_codesign_2");
+  auto r = run_squama(args + shell_arg(one));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  auto m = run_command(std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
+                       shell_arg(SQUAMA_BINARY) + " " + args + shell_arg(many));
+  INFO(m.output);
+  REQUIRE(m.exit_code == 0);
+  for (const char* f : {"policy.json", "final_policy.json"})
+    CHECK(squama::read_file(one / f) == squama::read_file(many / f));
+  CHECK(without_last_column(one / "design_history.csv") == without_last_column(many / "design_history.csv"));
+  CHECK(without_wall(read(one / "best_design.json")) == without_wall(read(many / "best_design.json")));
+  CHECK(read(many / "run.json")["processes"] == 2);
 }
 
 TEST_CASE("mpi: a bad project on every rank is exit 2 with the file named, not a hang") {
