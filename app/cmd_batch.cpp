@@ -4,11 +4,14 @@
 // significance.md.
 #include <fmt/format.h>
 
+#include <sstream>
+
 #include <cstdio>
 #include <filesystem>
 #include <thread>
 
 #include "app/commands.h"
+#include "app/job_processes.h"
 #include "app/gui/image.h"
 #include "app/gui/offscreen_renderer.h"
 #include "engine/io/csv_table.h"
@@ -43,6 +46,11 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--jobs", o->jobs, "Runs at once (default: the cores)")
       ->check(CLI::NonNegativeNumber);
   cmd->callback([o] {
+    const ProcessGroup* group = job_processes();
+    const bool writer = rank_of(group) == 0;
+    auto barrier = [group] {
+      if (group) group->allgather("");
+    };
     const Sweep sweep = read_sweep(o->sweep);
     const std::vector<BatchRun> runs = plan_batch(sweep, o->out);
     const fs::path out(o->out), record = out / "sweep.toml";
@@ -62,19 +70,39 @@ void add_batch_command(CLI::App& app) {
       if (fs::exists(out, ec) && !(fs::is_directory(out, ec) && fs::is_empty(out, ec)))
         throw UserError(
             fmt::format("{}: exists and is not an empty directory; give a new --out", o->out));
-      write_file_atomic(record, text);
+      barrier();  // every rank checked before the record exists
+      if (writer) write_file_atomic(record, text);
     }
+    barrier();
     BatchOptions b;
     b.squama_binary = fs::read_symlink("/proc/self/exe").string();
     b.jobs =
         o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    b.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
-    fmt::print(stderr,
+    b.rank = rank_of(group);
+    b.ranks = ranks_of(group);
+    b.progress = [&b](const std::string& line) {
+      if (b.ranks > 1) fmt::print(stderr, "[rank {}] {}\n", b.rank, line);
+      else fmt::print(stderr, "{}\n", line);
+    };
+    if (writer)
+      fmt::print(stderr,
                "batch {}: {} runs of squama {} ({} projects x {} methods x {} seeds), {} at once, "
                "into {}\n",
                sweep.name, runs.size(), sweep.command, sweep.projects.size(), sweep.methods.size(),
                sweep.seeds.size(), b.jobs, o->out);
-    const std::vector<RunOutcome> outcomes = run_batch(sweep, runs, b);
+    std::vector<RunOutcome> outcomes = run_batch(sweep, runs, b);
+    if (group) {  // every run's exit code from the rank that ran it
+      std::string mine;
+      for (const RunOutcome& r : outcomes) mine += std::to_string(r.exit_code) + "\n";
+      std::istringstream all(group->allgather(mine));
+      for (int rank = 0; rank < b.ranks; ++rank)
+        for (size_t i = 0; i < outcomes.size(); ++i) {
+          int code = 0;
+          all >> code;
+          if (static_cast<int>(i) % b.ranks == rank) outcomes[i].exit_code = code;
+        }
+    }
+    if (!writer) return;
     const std::vector<RunResult> results = collect_results(sweep, runs);
     write_batch_summary(sweep, results, o->out);
     std::string picture;

@@ -46,8 +46,11 @@ std::unique_ptr<ProcessGroup>& group() {
 }
 
 #ifdef SQUAMA_HAVE_MPI
-// Open MPI's mpirun, PMIx (Open MPI 4, Slurm's srun --mpi=pmix) or PMI (srun).
+// Open MPI's mpirun, PMIx (Open MPI 4, Slurm's srun --mpi=pmix) or PMI
+// (srun); SQUAMA_SINGLE_PROCESS (set for the child runs of `squama batch`)
+// overrides them.
 bool launched_by_mpi() {
+  if (std::getenv("SQUAMA_SINGLE_PROCESS")) return false;
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"})
     if (std::getenv(v)) return true;
   return false;

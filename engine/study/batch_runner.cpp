@@ -37,6 +37,7 @@ std::vector<RunOutcome> run_batch(const Sweep& sweep, const std::vector<BatchRun
   for (size_t i = 0; i < runs.size(); ++i) {
     out[i].before = run_state(runs[i]);
     if (out[i].before == RunState::finished) continue;
+    if (static_cast<int>(i % std::max(1, o.ranks)) != o.rank) continue;  // another rank's
     const BatchRun& r = runs[i];
     fs::create_directories(fs::path(r.log).parent_path());
     if (out[i].before == RunState::pending) {
@@ -72,7 +73,11 @@ std::vector<RunOutcome> run_batch(const Sweep& sweep, const std::vector<BatchRun
                            r.method, r.seed));
       }
       const auto t0 = std::chrono::steady_clock::now();
-      const SubprocessResult p = run_subprocess(run_command_line(sweep, r, o.squama_binary, resume),
+      // A child of an MPI rank inherits the launcher's environment: tell it
+      // to stay one process (app/job_processes.cpp).
+      const std::string line = (o.ranks > 1 ? "SQUAMA_SINGLE_PROCESS=1 " : "") +
+                               run_command_line(sweep, r, o.squama_binary, resume);
+      const SubprocessResult p = run_subprocess(line,
                                                 "", 1e9, 1 << 16, "", /*die_with_parent=*/true);
       std::lock_guard<std::mutex> lock(mu);
       out[i].wall_seconds =

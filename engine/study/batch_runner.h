@@ -15,6 +15,10 @@ struct BatchOptions {
   std::string squama_binary;  // the executable to run (this one)
   int jobs = 1;
   std::function<void(const std::string&)> progress;  // one line per start and finish
+  // Over several processes (MPI ranks): this one runs (and prepares) only the
+  // runs i with i % ranks == rank, as single-process children; the others'
+  // outcomes are left at their defaults for the caller to gather.
+  int rank = 0, ranks = 1;
 };
 
 struct RunOutcome {

@@ -104,6 +104,23 @@ TEST_CASE("mpi: codesign on 2 ranks gives the single process's designs and polic
   CHECK(read(many / "run.json")["processes"] == 2);
 }
 
+TEST_CASE("mpi: batch on 2 ranks runs every run once and writes the single process's summary") {
+  const std::string sweep = shell_arg(fs::path(SQUAMA_SOURCE_DIR) / "projects/sweeps/spin_smoke.toml");
+  const fs::path one = squama::test::temp_dir("mpi_batch_one"), many = squama::test::temp_dir("mpi_batch_2");
+  auto r = run_squama("batch " + sweep + " --jobs 2 --out " + shell_arg(one / "b"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  auto m = run_command(std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
+                       shell_arg(SQUAMA_BINARY) + " batch " + sweep + " --jobs 1 --out " + shell_arg(many / "b"));
+  INFO(m.output);
+  REQUIRE(m.exit_code == 0);
+  CHECK(m.output.find("[rank 0]") != std::string::npos);
+  CHECK(m.output.find("[rank 1]") != std::string::npos);
+  CHECK(squama::read_file(one / "b/summary.md") == squama::read_file(many / "b/summary.md"));
+  CHECK(squama::read_file(one / "b/significance.md") == squama::read_file(many / "b/significance.md"));
+  CHECK(without_last_column(one / "b/curves.csv") == without_last_column(many / "b/curves.csv"));
+}
+
 TEST_CASE("mpi: a bad project on every rank is exit 2 with the file named, not a hang") {
   const fs::path out = squama::test::temp_dir("mpi_bad");
   auto m = run_command(std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +

@@ -26,6 +26,7 @@ for a in "$@"; do
   prev="$a"
 done
 echo "$@" >> "$(dirname "$0")/calls.txt"
+[ -n "$SQUAMA_SINGLE_PROCESS" ] && echo "$seed" >> "$(dirname "$0")/single_process.txt"
 [ "$seed" = "3" ] && { echo "seed 3 fails" >&2; exit 3; }
 mkdir -p "$out"
 echo '{"score": 1.5}' > "$out/best_design.json"
@@ -69,6 +70,7 @@ TEST_CASE(
   const std::vector<RunOutcome> out = run_batch(s.sweep, s.runs, o);
   REQUIRE(out.size() == 6);
   CHECK(s.calls() == 6);
+  CHECK_FALSE(fs::exists(s.dir / "single_process.txt"));  // one process: nothing to tell
   for (size_t i = 0; i < 6; ++i) {
     INFO(s.runs[i].method << " seed " << s.runs[i].seed);
     CHECK(out[i].exit_code == (s.runs[i].seed == 3 ? 3 : 0));
@@ -103,4 +105,18 @@ TEST_CASE("batch runner: the progress line counts runs and estimates from finish
   CHECK(batch_progress_line(4, 2, 6, 2, 30.0) == "4/12 done, 2 running, 6 left; ETA 2 min");
   CHECK(batch_progress_line(10, 1, 0, 2, 20.0) == "10/11 done, 1 running, 0 left; ETA 20 s");
   CHECK(batch_progress_line(11, 0, 0, 2, 20.0) == "11/11 done, 0 running, 0 left");
+}
+
+TEST_CASE("batch runner: as rank 1 of 2 it runs runs 1, 3, 5 only, and tells their children to stay one process") {
+  Setup s;
+  BatchOptions o{s.fake.string(), 1, nullptr, 1, 2};
+  const std::vector<RunOutcome> out = run_batch(s.sweep, s.runs, o);
+  REQUIRE(out.size() == 6);
+  CHECK(s.calls() == 3);
+  const std::string calls = read_file(s.dir / "calls.txt");
+  for (size_t i = 0; i < 6; ++i) {
+    INFO("run " << i);
+    CHECK((calls.find("--out " + s.runs[i].dir + " ") != std::string::npos) == (i % 2 == 1));
+  }
+  CHECK(read_file(s.dir / "single_process.txt").size() == 6);  // three lines "<seed>\n"
 }
