@@ -31,7 +31,8 @@ class MpiProcessGroup : public ProcessGroup {
       total += counts[r];
     }
     std::string all(total, '\0');
-    MPI_Allgatherv(mine.data(), n, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, MPI_COMM_WORLD);
+    MPI_Allgatherv(mine.data(), n, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE,
+                   MPI_COMM_WORLD);
     return all;
   }
 

@@ -14,7 +14,8 @@ namespace squama {
 
 namespace {
 
-RunSummary run(Project p, Integrator integrator, double h, double seconds, const ScaleLibrary& scales) {
+RunSummary run(Project p, Integrator integrator, double h, double seconds,
+               const ScaleLibrary& scales) {
   p.sim.integrator = integrator;
   p.sim.time_step = h;
   SimModel model(p, scales);
@@ -25,7 +26,9 @@ RunSummary run(Project p, Integrator integrator, double h, double seconds, const
 }  // namespace
 
 std::vector<AccuracyCase> accuracy_cases(const ScaleLibrary& scales) {
-  auto shipped = [&](const char* file) { return read_project((data_dir() / "projects" / file).string(), scales); };
+  auto shipped = [&](const char* file) {
+    return read_project((data_dir() / "projects" / file).string(), scales);
+  };
   std::vector<AccuracyCase> out;
   out.push_back({"square_wave_rearward", shipped("three_link_square_rearward.toml")});
   ChainSpec spec;
@@ -36,7 +39,8 @@ std::vector<AccuracyCase> accuracy_cases(const ScaleLibrary& scales) {
   return out;
 }
 
-std::vector<AccuracyResult> measure_accuracy(const AccuracyCase& c, const std::vector<Scheme>& schemes,
+std::vector<AccuracyResult> measure_accuracy(const AccuracyCase& c,
+                                             const std::vector<Scheme>& schemes,
                                              const ScaleLibrary& scales) {
   RunSummary ref = run(c.project, Integrator::rosenbrock2, kReferenceStep, c.seconds, scales);
   std::vector<AccuracyResult> out;

@@ -33,8 +33,8 @@ struct AccuracyResult {
   double com_error = 0.0;                        // relative
   double heading_deg = 0.0, reference_heading_deg = 0.0;
   double heading_error_deg = 0.0;
-  double us_per_sim_ms = 0.0;                    // wall time of the candidate run
-  std::string diverged;                          // the divergence message, if the candidate diverged
+  double us_per_sim_ms = 0.0;  // wall time of the candidate run
+  std::string diverged;        // the divergence message, if the candidate diverged
 };
 
 // ROS2 at 1/16 of 1 ms: on the square-wave robot it agrees with ROS2 at 1/32
@@ -48,7 +48,8 @@ struct Scheme {
 };
 
 // One result per scheme, each against one reference run of the case.
-std::vector<AccuracyResult> measure_accuracy(const AccuracyCase& c, const std::vector<Scheme>& schemes,
+std::vector<AccuracyResult> measure_accuracy(const AccuracyCase& c,
+                                             const std::vector<Scheme>& schemes,
                                              const ScaleLibrary& scales);
 nlohmann::json accuracy_json(const AccuracyResult& r);
 

@@ -8,8 +8,9 @@
 
 namespace squama {
 
-std::vector<TrainBenchResult> bench_train(const std::string& project_file, const std::vector<int>& workers,
-                                          int iterations, const ScaleLibrary& scales) {
+std::vector<TrainBenchResult> bench_train(const std::string& project_file,
+                                          const std::vector<int>& workers, int iterations,
+                                          const ScaleLibrary& scales) {
   NavigationProblem p = load_navigation_problem(project_file, "", scales);
   PpoConfig cfg;
   cfg.total_steps = static_cast<long long>(cfg.envs) * cfg.steps_per_env * iterations;
@@ -27,8 +28,8 @@ std::vector<TrainBenchResult> bench_train(const std::string& project_file, const
       IterationStats it = ppo_iteration(st, slots, cfg, n, scratch);
       r.rollout_seconds += it.rollout_seconds;
       r.update_seconds += it.update_seconds;
-      r.last_mean_return =
-          it.summary.episodes > 0 ? it.summary.mean_return : std::numeric_limits<double>::quiet_NaN();
+      r.last_mean_return = it.summary.episodes > 0 ? it.summary.mean_return
+                                                   : std::numeric_limits<double>::quiet_NaN();
     }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.control_steps = st.control_steps;

@@ -24,8 +24,9 @@ struct TrainBenchResult {
   double last_mean_return = 0;      // the last iteration's episodes (NaN if none ended)
 };
 
-std::vector<TrainBenchResult> bench_train(const std::string& project_file, const std::vector<int>& workers,
-                                          int iterations, const ScaleLibrary& scales);
+std::vector<TrainBenchResult> bench_train(const std::string& project_file,
+                                          const std::vector<int>& workers, int iterations,
+                                          const ScaleLibrary& scales);
 nlohmann::json train_bench_json(const std::vector<TrainBenchResult>& results);
 
 }  // namespace squama

@@ -78,7 +78,8 @@ void rosenbrock2_step(const SimModel& model, SimState& s) {
   q_rate(model, s, s.du, s.k1q);
   s.k1q *= h;
   for (int j = 0; j < nj; ++j)
-    s.k1i[j] = h * integral_rate(model.servo(j), s.setpoint0[j], s.q0[m.joint_q[j]], s.integral0[j]);
+    s.k1i[j] =
+        h * integral_rate(model.servo(j), s.setpoint0[j], s.q0[m.joint_q[j]], s.integral0[j]);
 
   // Stage 2 at (t + h, y + k1).
   {
@@ -111,7 +112,8 @@ void rosenbrock2_step(const SimModel& model, SimState& s) {
   s.k2q += gh * s.qs;
   SimTK::Vector& servo = m.servo->upd_servo_state(st);
   for (int j = 0; j < nj; ++j) {
-    const double rate = integral_rate(model.servo(j), servo[j], st.getQ()[m.joint_q[j]], servo[nj + j]);
+    const double rate =
+        integral_rate(model.servo(j), servo[j], st.getQ()[m.joint_q[j]], servo[nj + j]);
     const double k2i = h * rate - 2.0 * s.k1i[j];
     servo[nj + j] = s.integral0[j] + 1.5 * s.k1i[j] + 0.5 * k2i;
   }

@@ -17,7 +17,9 @@ class BytePacker {
     static_assert(std::is_trivially_copyable_v<T>);
     bytes_.append(reinterpret_cast<const char*>(&v), sizeof(T));
   }
-  void put(const double* v, size_t n) { bytes_.append(reinterpret_cast<const char*>(v), n * sizeof(double)); }
+  void put(const double* v, size_t n) {
+    bytes_.append(reinterpret_cast<const char*>(v), n * sizeof(double));
+  }
   const std::string& bytes() const { return bytes_; }
 
  private:

@@ -17,7 +17,11 @@ class ProcessGroup {
   virtual std::string allgather(const std::string& mine) const = 0;
 };
 
-inline int rank_of(const ProcessGroup* g) { return g ? g->rank() : 0; }
-inline int ranks_of(const ProcessGroup* g) { return g ? g->size() : 1; }
+inline int rank_of(const ProcessGroup* g) {
+  return g ? g->rank() : 0;
+}
+inline int ranks_of(const ProcessGroup* g) {
+  return g ? g->size() : 1;
+}
 
 }  // namespace squama

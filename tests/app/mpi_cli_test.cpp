@@ -36,7 +36,15 @@ nlohmann::json without_wall(nlohmann::json j) {
   return j;
 }
 
-nlohmann::json read(const fs::path& p) { return nlohmann::json::parse(squama::read_file(p)); }
+// `squama ARGS` on `ranks` ranks (as root in CI: --allow-run-as-root).
+squama::test::CommandResult mpirun(int ranks, const std::string& args) {
+  return run_command(std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " +
+                     std::to_string(ranks) + " " + shell_arg(SQUAMA_BINARY) + " " + args);
+}
+
+nlohmann::json read(const fs::path& p) {
+  return nlohmann::json::parse(squama::read_file(p));
+}
 
 // The checkpoint without wall times (its curve rows end with one).
 nlohmann::json checkpoint(const fs::path& dir) {
@@ -55,8 +63,8 @@ std::string without_last_column(const fs::path& file) {
 
 std::string train_args(const fs::path& out, int workers) {
   return "train " + shell_arg(squama::test::data_path("projects/tiny_nav.toml")) +
-         " --steps 4096 --seed 5 --eval-episodes 2 --workers " + std::to_string(workers) + " --out " +
-         shell_arg(out);
+         " --steps 4096 --seed 5 --eval-episodes 2 --workers " + std::to_string(workers) +
+         " --out " + shell_arg(out);
 }
 
 }  // namespace
@@ -68,9 +76,7 @@ TEST_CASE("mpi: train on 2 and on 3 ranks gives the single process's bits") {
   REQUIRE(r.exit_code == 0);
   for (const auto& [ranks, workers] : {std::pair{2, 1}, std::pair{3, 2}}) {
     const fs::path many = squama::test::temp_dir("mpi_" + std::to_string(ranks));
-    auto m = run_command(std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " +
-                         std::to_string(ranks) + " " + shell_arg(SQUAMA_BINARY) + " " +
-                         train_args(many, workers));
+    auto m = mpirun(ranks, train_args(many, workers));
     INFO(ranks << " ranks x " << workers << " workers: " << m.output);
     REQUIRE(m.exit_code == 0);
     CHECK(squama::read_file(one / "policy.json") == squama::read_file(many / "policy.json"));
@@ -80,52 +86,57 @@ TEST_CASE("mpi: train on 2 and on 3 ranks gives the single process's bits") {
     CHECK(read(many / "run.json")["processes"] == ranks);
     // One writer: rank 0 alone printed the summary line.
     size_t lines = 0;
-    for (size_t at = m.output.find("wrote "); at != std::string::npos; at = m.output.find("wrote ", at + 1))
+    for (size_t at = m.output.find("wrote "); at != std::string::npos;
+         at = m.output.find("wrote ", at + 1))
       ++lines;
     CHECK(lines == 1);
   }
 }
 
 TEST_CASE("mpi: codesign on 2 ranks gives the single process's designs and policies") {
-  const std::string args = "codesign " + shell_arg(squama::test::data_path("projects/tiny_nav.toml")) +
-                           " --designs 3 --ppo-iterations 1 --eval-episodes 1 --seed 3 --workers 1 --out ";
-  const fs::path one = squama::test::temp_dir("mpi_codesign_one"), many = squama::test::temp_dir("mpi_codesign_2");
+  const std::string args =
+      "codesign " + shell_arg(squama::test::data_path("projects/tiny_nav.toml")) +
+      " --designs 3 --ppo-iterations 1 --eval-episodes 1 --seed 3 --workers 1 --out ";
+  const fs::path one = squama::test::temp_dir("mpi_codesign_one"),
+                 many = squama::test::temp_dir("mpi_codesign_2");
   auto r = run_squama(args + shell_arg(one));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
-  auto m = run_command(std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
-                       shell_arg(SQUAMA_BINARY) + " " + args + shell_arg(many));
+  auto m = mpirun(2, args + shell_arg(many));
   INFO(m.output);
   REQUIRE(m.exit_code == 0);
   for (const char* f : {"policy.json", "final_policy.json"})
     CHECK(squama::read_file(one / f) == squama::read_file(many / f));
-  CHECK(without_last_column(one / "design_history.csv") == without_last_column(many / "design_history.csv"));
-  CHECK(without_wall(read(one / "best_design.json")) == without_wall(read(many / "best_design.json")));
+  CHECK(without_last_column(one / "design_history.csv") ==
+        without_last_column(many / "design_history.csv"));
+  CHECK(without_wall(read(one / "best_design.json")) ==
+        without_wall(read(many / "best_design.json")));
   CHECK(read(many / "run.json")["processes"] == 2);
 }
 
 TEST_CASE("mpi: batch on 2 ranks runs every run once and writes the single process's summary") {
-  const std::string sweep = shell_arg(fs::path(SQUAMA_SOURCE_DIR) / "projects/sweeps/spin_smoke.toml");
-  const fs::path one = squama::test::temp_dir("mpi_batch_one"), many = squama::test::temp_dir("mpi_batch_2");
+  const std::string sweep =
+      shell_arg(fs::path(SQUAMA_SOURCE_DIR) / "projects/sweeps/spin_smoke.toml");
+  const fs::path one = squama::test::temp_dir("mpi_batch_one"),
+                 many = squama::test::temp_dir("mpi_batch_2");
   auto r = run_squama("batch " + sweep + " --jobs 2 --out " + shell_arg(one / "b"));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
-  auto m = run_command(std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
-                       shell_arg(SQUAMA_BINARY) + " batch " + sweep + " --jobs 1 --out " + shell_arg(many / "b"));
+  auto m = mpirun(2, "batch " + sweep + " --jobs 1 --out " + shell_arg(many / "b"));
   INFO(m.output);
   REQUIRE(m.exit_code == 0);
   CHECK(m.output.find("[rank 0]") != std::string::npos);
   CHECK(m.output.find("[rank 1]") != std::string::npos);
   CHECK(squama::read_file(one / "b/summary.md") == squama::read_file(many / "b/summary.md"));
-  CHECK(squama::read_file(one / "b/significance.md") == squama::read_file(many / "b/significance.md"));
+  CHECK(squama::read_file(one / "b/significance.md") ==
+        squama::read_file(many / "b/significance.md"));
   CHECK(without_last_column(one / "b/curves.csv") == without_last_column(many / "b/curves.csv"));
 }
 
 TEST_CASE("mpi: a bad project on every rank is exit 2 with the file named, not a hang") {
   const fs::path out = squama::test::temp_dir("mpi_bad");
-  auto m = run_command(std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
-                       shell_arg(SQUAMA_BINARY) + " train " + shell_arg(out / "missing.toml") +
-                       " --steps 2048 --out " + shell_arg(out / "run"));
+  auto m = mpirun(2, "train " + shell_arg(out / "missing.toml") + " --steps 2048 --out " +
+                         shell_arg(out / "run"));
   INFO(m.output);
   CHECK(m.exit_code != 0);
   CHECK(m.output.find("missing.toml") != std::string::npos);

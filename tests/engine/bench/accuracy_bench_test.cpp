@@ -15,7 +15,9 @@
 
 using namespace squama;
 
-TEST_CASE("accuracy bench: implicit Euler at 1 ms holds 2% COM on every case; the square wave needs 0.5 ms for 2 deg") {
+TEST_CASE(
+    "accuracy bench: implicit Euler at 1 ms holds 2% COM on every case; the square wave needs 0.5 "
+    "ms for 2 deg") {
   const ScaleLibrary& scales = test::shipped_scales();
   const std::vector<AccuracyCase> cases = accuracy_cases(scales);
   REQUIRE(cases.size() == 4);
@@ -25,17 +27,19 @@ TEST_CASE("accuracy bench: implicit Euler at 1 ms holds 2% COM on every case; th
   for (const AccuracyCase& c : cases) {
     const std::vector<AccuracyResult> r = measure_accuracy(c, schemes, scales);
     REQUIRE(r.size() == 3);
-    INFO(c.name << ": 1 ms " << 100 * r[0].com_error << "%, " << r[0].heading_error_deg << " deg; 0.5 ms "
-                << 100 * r[1].com_error << "%, " << r[1].heading_error_deg << " deg; ROS2 1 ms "
-                << 100 * r[2].com_error << "%");
+    INFO(c.name << ": 1 ms " << 100 * r[0].com_error << "%, " << r[0].heading_error_deg
+                << " deg; 0.5 ms " << 100 * r[1].com_error << "%, " << r[1].heading_error_deg
+                << " deg; ROS2 1 ms " << 100 * r[2].com_error << "%");
     CHECK(r[0].diverged.empty());
     CHECK(r[0].reference_com_m > 0.1);
     CHECK(r[0].com_error <= 0.02);
     CHECK(r[1].com_error <= 0.02);
     CHECK(r[1].heading_error_deg <= 2.0);
     CHECK(r[2].com_error > 0.05);
-    if (c.name == "square_wave_rearward") CHECK(r[0].heading_error_deg == Approx(4.06).margin(0.2));
-    else CHECK(r[0].heading_error_deg <= 2.0);
+    if (c.name == "square_wave_rearward")
+      CHECK(r[0].heading_error_deg == Approx(4.06).margin(0.2));
+    else
+      CHECK(r[0].heading_error_deg <= 2.0);
     const nlohmann::json j = accuracy_json(r[0]);
     CHECK(j.at("case") == c.name);
     CHECK(j.at("integrator") == "implicit_euler");

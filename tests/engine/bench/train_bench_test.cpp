@@ -9,9 +9,11 @@
 
 using namespace squama;
 
-TEST_CASE("train bench: full iterations of 2048 steps, time split into rollout and update, same learning for any worker count") {
-  const std::vector<TrainBenchResult> r =
-      bench_train(test::data_path("projects/tiny_nav.toml").string(), {1, 2}, 2, test::shipped_scales());
+TEST_CASE(
+    "train bench: full iterations of 2048 steps, time split into rollout and update, same learning "
+    "for any worker count") {
+  const std::vector<TrainBenchResult> r = bench_train(
+      test::data_path("projects/tiny_nav.toml").string(), {1, 2}, 2, test::shipped_scales());
   REQUIRE(r.size() == 2);
   for (const TrainBenchResult& x : r) {
     CHECK(x.iterations == 2);

@@ -39,7 +39,9 @@ Vec2 slide(Integrator integrator, double h) {
 // 125e-6, 62e-6 m (4x: first order). A first-order slip in either stage
 // (a wrong stage weight, the setpoint or the mass matrix of the wrong stage)
 // scores 4x.
-TEST_CASE("rosenbrock2: on smooth (isotropic) friction the error falls 4x per halved step, second order") {
+TEST_CASE(
+    "rosenbrock2: on smooth (isotropic) friction the error falls 4x per halved step, second "
+    "order") {
   const Vec2 ref = slide(Integrator::rosenbrock2, 5e-5);
   double ros[3], euler[3];
   const double steps[3] = {0.005, 0.0025, 0.00125};
@@ -49,7 +51,8 @@ TEST_CASE("rosenbrock2: on smooth (isotropic) friction the error falls 4x per ha
     INFO("h = " << steps[i] << ": ROS2 " << ros[i] << " m, implicit Euler " << euler[i] << " m");
     CHECK(ros[i] < 0.1 * euler[i]);
   }
-  INFO("ROS2 " << ros[0] << " -> " << ros[2] << " m; implicit Euler " << euler[0] << " -> " << euler[2] << " m");
+  INFO("ROS2 " << ros[0] << " -> " << ros[2] << " m; implicit Euler " << euler[0] << " -> "
+               << euler[2] << " m");
   CHECK(ros[0] / ros[2] > 7.0);
   CHECK(euler[0] / euler[2] < 5.0);
 }
