@@ -3,7 +3,7 @@
 #   squama_sim     everything that includes Simbody headers (engine/sim/)
 #   squama_engine  tasks, learning, design, deployment: built on both
 file(GLOB_RECURSE SQUAMA_ALL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-set(SQUAMA_CORE_DIRS util io model scale parsing friction report)
+set(SQUAMA_CORE_DIRS util io model scale parsing friction report contact)
 set(SQUAMA_CORE_SOURCES "")
 foreach(dir ${SQUAMA_CORE_DIRS})
   file(GLOB_RECURSE found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
@@ -17,7 +17,7 @@ add_library(squama_core STATIC ${SQUAMA_CORE_SOURCES})
 target_include_directories(squama_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(squama_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
-  PRIVATE tomlplusplus::tomlplusplus squama_warnings)
+  PRIVATE tomlplusplus::tomlplusplus box2d::box2d squama_warnings)
 target_compile_definitions(squama_core PUBLIC SQUAMA_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(squama_core PRIVATE SQUAMA_DEFAULT_DATA_DIR="${SQUAMA_DATA_DIR}")
 

@@ -19,11 +19,12 @@ SIMBODY = ("Simbody.h", "SimTKcommon", "SimTKmath", "simbody/", "SimTKsimbody")
 
 # engine/<dir>: the engine directories it must not include.
 FORBIDDEN = {
-    "util": "io model scale parsing friction report sim task learn problem design study deploy scene bench edit",
-    "model": "io scale parsing friction report sim task learn problem design study deploy scene bench edit",
-    "friction": "io scale parsing report sim task learn problem design study deploy scene bench edit",
-    "io": "scale parsing report sim task learn problem design study deploy scene bench edit",
-    "scale": "parsing report sim task learn problem design study deploy scene bench edit",
+    "util": "contact io model scale parsing friction report sim task learn problem design study deploy scene bench edit",
+    "model": "contact io scale parsing friction report sim task learn problem design study deploy scene bench edit",
+    "friction": "contact io scale parsing report sim task learn problem design study deploy scene bench edit",
+    "io": "contact scale parsing report sim task learn problem design study deploy scene bench edit",
+    "scale": "contact parsing report sim task learn problem design study deploy scene bench edit",
+    "contact": "io scale parsing report sim task learn problem design study deploy scene bench edit",
     "parsing": "report sim task learn problem design study deploy scene bench edit",
     "sim": "task learn problem design study deploy scene bench edit",
     "task": "learn problem design study deploy scene bench edit",
@@ -65,9 +66,11 @@ def self_test():
         "engine/learn/e.cpp": "#include <Simbody.h>\n",
         "fabrication/f.cpp": '#include "app/gui/image.h"\n',
         "engine/sim/ok.cpp": '#include <Simbody.h>\n#include "engine/model/project.h"\n',
+        "engine/contact/i.cpp": '#include "engine/parsing/project_reader.h"\n',
+        "engine/parsing/ok.cpp": '#include "engine/contact/collide.h"\n',
     }
     found = list(violations(bad))
-    expected = 9  # every file but ok.cpp, d.cpp twice
+    expected = 10  # every file but the two ok.cpp, d.cpp twice
     if len(found) != expected:
         print(f"check_layers self-test: expected {expected} violations, found {len(found)}:", *found, sep="\n  ")
         return False

@@ -206,6 +206,27 @@ std::vector<std::string> TomlTable::strings_or(const std::string& key,
   return out;
 }
 
+std::vector<TomlTable::StringPair> TomlTable::string_pairs(const std::string& key) {
+  std::vector<StringPair> out;
+  const toml::node* n = get(key);
+  if (!n) return out;
+  const toml::array* arr = n->as_array();
+  if (!arr) fail(key, fmt::format("expected an array of [\"a\", \"b\"] pairs, got {}", type_name(*n)));
+  for (const toml::node& e : *arr) {
+    const toml::array* pair = e.as_array();
+    std::optional<std::string> a, b;
+    if (pair && pair->size() == 2) {
+      a = (*pair)[0].value_exact<std::string>();
+      b = (*pair)[1].value_exact<std::string>();
+    }
+    if (!a || !b)
+      throw_user_error(file_, node_line(e), field(key),
+                       fmt::format("expected a pair of names like [\"a\", \"b\"], found {}", type_name(e)));
+    out.push_back({*a, *b, node_line(e)});
+  }
+  return out;
+}
+
 std::vector<TomlTable> TomlTable::table_array(const std::string& key) {
   std::vector<TomlTable> out;
   const toml::node* n = get(key);

@@ -43,6 +43,12 @@ class TomlTable {
   std::optional<std::vector<double>> numbers_opt(const std::string& key);
   std::vector<double> numbers_fixed(const std::string& key, size_t count);
   std::vector<std::string> strings_or(const std::string& key, std::vector<std::string> fallback);
+  // [["a", "b"], ...]: pairs of strings, each with its line; empty if absent.
+  struct StringPair {
+    std::string first, second;
+    int line = 0;
+  };
+  std::vector<StringPair> string_pairs(const std::string& key);
   std::vector<TomlTable> table_array(const std::string& key);  // [[key]]; empty if absent
   std::optional<TomlTable> subtable(const std::string& key);
 

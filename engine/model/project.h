@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/world.h"
 #include "engine/util/vec2.h"
 
 namespace squama {
@@ -171,6 +172,7 @@ struct Project {
   std::vector<Link> links;
   std::vector<Joint> joints;
   SimulationSettings sim;
+  WorldSettings world;  // planar mode: obstacles and self-collision
   InitialState initial;
   Design design;
   Task task;

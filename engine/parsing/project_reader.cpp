@@ -11,6 +11,7 @@
 #include "engine/friction/friction_polygon.h"
 #include "engine/model/codesign_method.h"
 #include "engine/model/enum_names.h"
+#include "engine/parsing/world_reader.h"
 #include "engine/util/angles.h"
 #include "engine/util/atomic_file.h"
 #include "engine/util/user_error.h"
@@ -371,10 +372,12 @@ Project read_project_text(const std::string& text, const std::string& file,
   Topology topo = build_topology(p);
   read_simulation(root, p, scales);
   read_initial(root, p, topo);
+  read_world(root, p);
   read_design(root, p);
   read_task(root, p);
   read_optimizer(root, p);
   root.finish();
+  check_world_start(p);
   return p;
 }
 

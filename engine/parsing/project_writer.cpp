@@ -80,6 +80,43 @@ void write_robot(Out& o, const Project& p) {
   }
 }
 
+std::string name_pairs(const Project& p, const std::vector<std::array<int, 2>>& pairs) {
+  std::string out = "[";
+  for (size_t i = 0; i < pairs.size(); ++i)
+    out += (i ? ", " : "") + toml_strings({p.links[pairs[i][0]].name, p.links[pairs[i][1]].name});
+  return out + "]";
+}
+
+void write_world(Out& o, const Project& p) {
+  const WorldSettings& w = p.world;
+  o.section("[world]");
+  o.boolean("self_collision", w.self_collision);
+  o.kv("ignore_pairs", name_pairs(p, w.ignore_pairs));
+  o.kv("collide_pairs", name_pairs(p, w.collide_pairs));
+  o.num("contact_stiffness", w.contact_stiffness);
+  o.num("contact_damping_ratio", w.contact_damping_ratio);
+  o.num("friction", w.friction);
+  if (!w.grid.empty()) {
+    o.section("[world.grid]");
+    o.num("cell", w.grid.cell);
+    o.kv("origin", toml_vec2(w.grid.origin));
+    o.kv("rows", toml_strings(w.grid.rows));
+  }
+  for (const Obstacle& ob : w.obstacles) {
+    o.section("[[world.obstacle]]");
+    if (ob.shape == ObstacleShape::box) {
+      o.str("shape", "box");
+      o.kv("center", toml_vec2(ob.center));
+      o.kv("size", toml_vec2(ob.size));
+      o.kv("angle_deg", deg(ob.angle));
+    } else {
+      o.str("shape", "segment");
+      o.kv("from", toml_vec2(ob.from));
+      o.kv("to", toml_vec2(ob.to));
+    }
+  }
+}
+
 void write_settings(Out& o, const Project& p) {
   const SimulationSettings& s = p.sim;
   o.section("[simulation]");
@@ -89,8 +126,10 @@ void write_settings(Out& o, const Project& p) {
       {"time_step", s.time_step},       {"control_rate", s.control_rate},
       {"duration", s.duration},         {"gravity", s.gravity},
       {"friction_eps", s.friction_eps}, {"friction_temperature", s.friction_temperature},
-      {"max_speed", s.max_speed}};
+      {"max_speed", s.max_speed},       {"contact_sinkage", s.contact_sinkage},
+      {"contact_damping_ratio", s.contact_damping_ratio}};
   for (const auto& [key, value] : numbers) o.num(key, value);
+  write_world(o, p);
 
   o.section("[initial]");
   write_body_initial(o, p.initial.all);

@@ -24,6 +24,8 @@ inline constexpr Color node_fill{70, 130, 200, 255};
 inline constexpr Color chassis{235, 150, 60, 255};
 inline constexpr Color scale_part{170, 175, 185, 255};
 inline constexpr Color servo{70, 70, 80, 255};
+inline constexpr Color obstacle_fill{150, 140, 125, 255};
+inline constexpr Color obstacle_outline{90, 80, 70, 255};
 
 // Distinct line colours for charts with several series.
 Color series(int i);

@@ -28,6 +28,14 @@ Scene scene_from_poses(const Project& p, const std::vector<LinkPose>& poses,
   SQUAMA_ASSERT(poses.size() == p.links.size(), "one pose per link");
   Scene s;
   s.title = overlay.title;
+  // Obstacles first: links draw over them.
+  for (const Obstacle& o : static_obstacles(p.world)) {
+    if (o.shape == ObstacleShape::box)
+      s.boxes.push_back({o.center, o.angle, {0.5 * o.size.x, 0.5 * o.size.y}, palette::obstacle_fill,
+                         palette::obstacle_outline});
+    else
+      s.polylines.push_back({{o.from, o.to}, palette::obstacle_outline, 3.0f});
+  }
   for (size_t i = 0; i < p.links.size(); ++i) {
     const Link& l = p.links[i];
     const LinkPose& q = poses[i];

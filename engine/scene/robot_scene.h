@@ -1,7 +1,8 @@
 // The robot seen from above at given link poses: one box per link (length x
 // width, centred at the link origin), joints as dots at their parent anchor,
 // each link's scale principal axis (link heading + design orientation) as a
-// short arrow beside the centre, a ground grid, and optional overlays.
+// short arrow beside the centre, the world's obstacles, a ground grid, and
+// optional overlays.
 #pragma once
 
 #include <string>

@@ -2,6 +2,7 @@
 
 #include "engine/friction/friction_jacobian.h"
 #include "engine/sim/force_elements.h"
+#include "engine/sim/point_jacobian.h"
 #include "engine/sim/sim_model.h"
 #include "engine/sim/sim_model_impl.h"
 
@@ -12,7 +13,6 @@ void add_implicit_friction(const SimModel& model, double h, SimState& s) {
   // the path to the root (rotation about the joint's axis).
   const SimModelImpl& m = model.impl();
   const std::vector<ContactSample>& samples = m.friction->samples(s.state);
-  const std::vector<Vec2>& origin = s.origin;
   Eigen::MatrixXd& A = s.A;
   Eigen::MatrixXd& Jc = s.Jc;
   const double eps = model.friction_law().eps;
@@ -21,25 +21,8 @@ void add_implicit_friction(const SimModel& model, double h, SimState& s) {
     const ContactSample& cs = samples[ci];
     const Vec2 pw = cs.point;
     Mat2 D = speed_regularization_jacobian(cs.velocity, cs.unit_force, cs.fn, eps);
-    // Only the root's three columns and the path's joints are non-zero.
     std::vector<int>& cols = s.columns;
-    cols.clear();
-    int ru = m.root_u[c.link];
-    int root = model.topology().roots[model.topology().body_of_link[c.link]];
-    const Vec2 o = origin[root];
-    Jc(0, ru) = -(pw.y - o.y);
-    Jc(1, ru) = pw.x - o.x;
-    Jc(0, ru + 1) = 1.0;
-    Jc(1, ru + 1) = 0.0;
-    Jc(0, ru + 2) = 0.0;
-    Jc(1, ru + 2) = 1.0;
-    cols.insert(cols.end(), {ru, ru + 1, ru + 2});
-    for (int j : m.joints_to_root[c.link]) {
-      int k = m.joint_u[j];
-      Jc(0, k) = -(pw.y - s.joint_world[j].y);
-      Jc(1, k) = pw.x - s.joint_world[j].x;
-      cols.push_back(k);
-    }
+    point_jacobian(model, s, c.link, pw, Jc, cols);
     // A -= h Jc^T D Jc over the non-zero columns.
     for (int a : cols) {
       const double ax = D.xx * Jc(0, a) + D.xy * Jc(1, a);  // (D Jc)(:, a)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/sim/body_contact.h"
 #include "engine/sim/force_elements.h"
 #include "engine/sim/implicit_friction.h"
 #include "engine/sim/sim_model.h"
@@ -33,8 +34,10 @@ void implicit_step(const SimModel& model, SimState& s) {
   add_implicit_servo(model, h, s);
   for (int j = 0; j < nj; ++j) s.rhs[m.joint_u[j]] -= h * s.stiffness[j] * u0[m.joint_u[j]];
   if (!model.contact_mode()) add_implicit_friction(model, h, s);
+  add_implicit_body_contact(model, h, s);
   s.lu.compute(A);
   s.du.noalias() = s.lu.solve(s.rhs);
+  settle_body_contacts(model, h, s);
   // 4. Semi-implicit Euler: u+ = u + h du, q+ = q + h N(q) u+ (N = I for
   // Planar and Pin; contact mode's Free roots map angular velocity to
   // quaternion rates, normalized after the update).

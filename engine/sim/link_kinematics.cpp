@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/sim/body_contact.h"
 #include "engine/sim/force_elements.h"
 #include "engine/sim/sim_model.h"
 #include "engine/sim/sim_model_impl.h"
@@ -75,6 +76,15 @@ double kinetic_energy(const SimModel& model, const SimTK::State& st) {
 void contact_forces(const SimModel& model, const SimTK::State& st, std::vector<Vec2>& out) {
   model.impl().system.realize(st, SimTK::Stage::Velocity);
   model.impl().friction->contact_forces(st, out);
+}
+
+void body_contacts(const SimModel& model, const SimTK::State& st, std::vector<BodyContactForce>& out) {
+  out.clear();
+  const BodyContactElement* e = model.impl().body_contact;
+  if (!e) return;
+  model.impl().system.realize(st, SimTK::Stage::Dynamics);
+  for (const BodyContactSample& s : e->samples(st))
+    out.push_back({{s.a, s.b, s.point, s.normal, s.separation}, s.friction_normal, s.ft});
 }
 
 }  // namespace squama

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "engine/contact/collision_world.h"
 #include "engine/model/rest_pose.h"
 #include "engine/sim/simbody_guard.h"
 #include "engine/util/vec2.h"
@@ -21,5 +22,6 @@ void link_velocities(const SimModel& model, const SimTK::State& st, std::vector<
 Vec2 center_of_mass(const SimModel& model, const SimTK::State& st);
 double kinetic_energy(const SimModel& model, const SimTK::State& st);
 void contact_forces(const SimModel& model, const SimTK::State& st, std::vector<Vec2>& out);
+void body_contacts(const SimModel& model, const SimTK::State& st, std::vector<BodyContactForce>& out);
 
 }  // namespace squama

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/sim/body_contact.h"
 #include "engine/sim/force_elements.h"
 #include "engine/sim/implicit_friction.h"
 #include "engine/sim/implicit_step.h"
@@ -70,6 +71,7 @@ void rosenbrock2_step(const SimModel& model, SimState& s) {
   s.A = s.M0;
   add_implicit_servo(model, gh, s);
   if (!model.contact_mode()) add_implicit_friction(model, gh, s);
+  add_implicit_body_contact(model, gh, s);
   s.lu.compute(s.A);
   s.rhs *= h;
   for (int j = 0; j < nj; ++j) s.rhs[m.joint_u[j]] -= gh * h * s.stiffness[j] * s.u0[m.joint_u[j]];

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/sim/body_contact.h"
 #include "engine/sim/force_elements.h"
 #include "engine/sim/sim_model_impl.h"
 #include "engine/util/check.h"
@@ -99,6 +100,12 @@ SimModel::SimModel(const Project& project, const ScaleLibrary& scales)
   Force::Custom(m.forces, servo);
   m.friction = friction;
   m.servo = servo;
+  if (!contact_mode()) collision_ = build_collision_world(project);
+  if (!collision_.empty()) {
+    auto* bodies = new BodyContactElement(*this, m, collision_);
+    Force::Custom(m.forces, bodies);
+    m.body_contact = bodies;
+  }
   m.system.realizeTopology();
   const State& s = m.system.getDefaultState();
   m.nu = s.getNU();

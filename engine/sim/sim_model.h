@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/contact/collision_world.h"
 #include "engine/friction/friction_law.h"
 #include "engine/model/project.h"
 #include "engine/model/topology.h"
@@ -49,6 +50,8 @@ class SimModel {
   const ServoParams& servo(int joint) const { return servos_[joint]; }
   int steps_per_control() const { return steps_per_control_; }
   bool contact_mode() const { return project_.sim.mode == SimMode::contact; }
+  // Planar mode: what links touch besides the ground (empty in contact mode).
+  const CollisionWorld& collision_world() const { return collision_; }
 
   const SimModelImpl& impl() const { return *impl_; }
 
@@ -72,6 +75,7 @@ class SimModel {
   std::vector<FrictionPolygon> polygons_;
   std::vector<ServoParams> servos_;
   FrictionLaw law_;
+  CollisionWorld collision_;
   int steps_per_control_ = 500;
   std::unique_ptr<SimModelImpl> impl_;
   mutable std::atomic<int> users_{0};

@@ -10,6 +10,7 @@ namespace squama {
 
 class FrictionElement;
 class ServoElement;
+class BodyContactElement;
 
 struct SimModelImpl {
   SimTK::MultibodySystem system;
@@ -20,6 +21,7 @@ struct SimModelImpl {
   std::vector<SimTK::QIndex> joint_q;                // per joint, global Q index
   const FrictionElement* friction = nullptr;         // owned by the force subsystem
   const ServoElement* servo = nullptr;
+  const BodyContactElement* body_contact = nullptr;  // none: nothing to touch
   int nu = 0;
   // Per link: the joints from it up to its body's root (nearest first), and
   // the root's first U index (Planar: omega, vx, vy).

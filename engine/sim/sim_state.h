@@ -42,6 +42,12 @@ struct SimState {
   Eigen::VectorXd f1, k1u, k2u, a1;     // nu
   Eigen::VectorXd q0, u0, k1q, k2q, qs;  // nq, except u0 (nu); qs: scratch
   std::vector<double> setpoint0, integral0, k1i;
+  // body contact (engine/sim/body_contact.h): per active contact, the normal
+  // and tangential rows over u, and whether it is still in the system
+  std::vector<Eigen::VectorXd> contact_jn, contact_jt;
+  std::vector<char> contact_on;
+  std::vector<double> contact_friction_normal;  // N, the normal force friction is scaled to
+  int contact_count = 0;
 };
 
 }  // namespace squama

@@ -66,6 +66,9 @@ class Simulator {
   double kinetic_energy() const;
   // Friction force [N, world] per contact point (model().contacts() order).
   void contact_forces(std::vector<Vec2>& out) const;
+  // Planar body contact: the contacts pressing at this state (links with
+  // links and obstacles), with their forces.
+  void body_contacts(std::vector<BodyContactForce>& out) const;
   // Diagnostics: the mass matrix from Simbody and, in planar mode, the one the
   // stepper computes from link poses (they agree to rounding).
   void mass_matrices(Eigen::MatrixXd& simbody, Eigen::MatrixXd& planar);

@@ -64,6 +64,12 @@ TEST_CASE("simulator: the square wave in contact mode at the default step is wit
   check_converged(p, 10.0, 1.3949, 1.3961, 1.5);  // measured 0.61 deg
 }
 
+TEST_CASE("simulator: the square-wave robot pushing against a wall (body contact) is within 2% of an 8x smaller step") {
+  // It reaches the wall (20 deg off square) after ~4 s and turns along it.
+  Project p = read_project(test::project_path("three_link_square_wall.toml").string(), test::shipped_scales());
+  check_converged(p, 10.0, 1.1655, 1.1766, 1.0);  // measured 0.3 deg
+}
+
 // README calls the linearly implicit stepper stable up to 5 ms. At 5 ms the
 // square-wave robot is still within 2% of the 8x-finer reference (measured
 // 0.4%: 1.4719 m against 1.4774 m at 0.625 ms) and its heading within 0.3 rad

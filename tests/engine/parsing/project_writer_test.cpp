@@ -22,6 +22,8 @@ Project content(Project p) {
   for (Joint& j : p.joints) j.line = 0;
   p.initial.all.line = 0;
   for (BodyInitial& b : p.initial.bodies) b.line = 0;
+  p.world.line = 0;
+  for (Obstacle& o : p.world.obstacles) o.line = 0;
   return p;
 }
 

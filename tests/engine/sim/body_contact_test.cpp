@@ -1,0 +1,305 @@
+// Planar contact between bodies: links stop at walls without tunnelling at any
+// speed up to simulation.max_speed, resting contacts stay at rest, a push
+// passes momentum on, contact never adds energy, and links of one robot touch
+// each other (except across a joint).
+#include <catch2/catch.hpp>
+
+#include <fmt/format.h>
+
+#include "engine/contact/collide.h"
+#include "engine/parsing/project_reader.h"
+#include "engine/sim/simulator.h"
+#include "engine/util/angles.h"
+#include "scale_library_fixture.h"
+
+using namespace squama;
+
+namespace {
+
+// One 0.1 x 0.05 m, 0.12 kg link (LX-16A scale) moving along +x at `speed`
+// toward an obstacle whose near face is at x = 0.3, its leading corner 3 cm
+// plus three steps' travel away (so the wall is not already within the
+// first step's reach).
+Project box_at_wall(double speed, double heading_deg, const std::string& obstacle) {
+  const double a = deg_to_rad(heading_deg);
+  const double reach = 0.05 * std::abs(std::cos(a)) + 0.025 * std::abs(std::sin(a));
+  const double x0 = 0.3 - 0.03 - 3 * 0.001 * speed - reach;
+  const std::string wall = obstacle == "segment"
+                               ? "shape = \"segment\"\nfrom = [0.3, -1.0]\nto = [0.3, 1.0]\n"
+                               : "shape = \"box\"\ncenter = [0.31, 0.0]\nsize = [0.02, 2.0]\n";
+  return read_project_text(fmt::format(R"(
+[[link]]
+name = "box"
+length = 0.1
+width = 0.05
+mass = 0.12
+scale = "iso_0.2"
+
+[initial]
+position = [{}, 0.0]
+heading_deg = {}
+velocity = [{}, 0.0]
+
+[[world.obstacle]]
+{}
+)",
+                                       x0, heading_deg, speed, wall),
+                           "wall.toml", test::shipped_scales());
+}
+
+// The link's corners, world x, farthest first.
+double leading_x(const Project& p, const LinkPose& pose) {
+  double most = -1e9;
+  for (double sx : {-0.5, 0.5})
+    for (double sy : {-0.5, 0.5})
+      most = std::max(most, pose.to_world({sx * p.links[0].length, sy * p.links[0].width}).x);
+  return most;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "body contact: a box driven into a wall stops on the near side at any speed up to max_speed") {
+  const double speed = GENERATE(0.5, 2.0, 10.0, 25.0, 49.0);
+  const double heading = GENERATE(0.0, 30.0);
+  const std::string obstacle = GENERATE(as<std::string>{}, "box", "segment");
+  INFO(fmt::format("{} m/s, heading {} deg, {} wall", speed, heading, obstacle));
+  Project p = box_at_wall(speed, heading, obstacle);
+  REQUIRE(p.sim.max_speed >= speed);
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  std::vector<LinkPose> pose;
+  double deepest = -1.0;
+  for (int i = 0; i < 1500; ++i) {
+    sim.step();
+    sim.link_poses(pose);
+    deepest = std::max(deepest, leading_x(p, pose[0]) - 0.3);
+  }
+  // Never more than 5 mm past the face (the first step's penetration at 49
+  // m/s is ~4 mm), and it ends on the near side, at rest.
+  CHECK(deepest < 0.005);
+  CHECK(deepest > -0.001);  // it did reach the wall
+  CHECK(pose[0].x < 0.3);
+  std::vector<Vec2> v;
+  std::vector<double> w;
+  sim.link_velocities(v, w);
+  CHECK(norm(v[0]) < 0.5);
+  // Without the wall it would have gone through (the test can fail).
+  Project free = p;
+  free.world.obstacles.clear();
+  SimModel free_model(free, test::shipped_scales());
+  Simulator free_sim(free_model);
+  free_sim.run(1500);
+  free_sim.link_poses(pose);
+  CHECK(leading_x(free, pose[0]) > 0.31);
+}
+
+TEST_CASE("body contact: a box pressed to a wall comes to rest with sub-millimetre penetration") {
+  Project p = box_at_wall(2.0, 0.0, "box");
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  sim.run(3000);
+  std::vector<BodyContactForce> contacts;
+  sim.body_contacts(contacts);
+  std::vector<LinkPose> pose;
+  sim.link_poses(pose);
+  CHECK(sim.kinetic_energy() < 1e-9);
+  CHECK(leading_x(p, pose[0]) < 0.3 + 1e-4);
+}
+
+TEST_CASE("body contact: two touching boxes at rest stay at rest") {
+  Project p = read_project_text(R"(
+[[link]]
+name = "a"
+length = 0.1
+width = 0.05
+mass = 0.12
+scale = "iso_0.2"
+standalone = true
+
+[[link]]
+name = "b"
+length = 0.1
+width = 0.05
+mass = 0.12
+scale = "iso_0.2"
+standalone = true
+
+[[initial.body]]
+link = "a"
+position = [0.0, 0.0]
+
+[[initial.body]]
+link = "b"
+position = [0.1, 0.02]
+
+[[world.obstacle]]
+shape = "box"
+center = [-0.06, 0.0]
+size = [0.02, 0.5]
+)",
+                                "rest.toml", test::shipped_scales());
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  std::vector<LinkPose> start, end;
+  sim.link_poses(start);
+  sim.run(2000);
+  sim.link_poses(end);
+  for (int i = 0; i < 2; ++i) {
+    CHECK(std::abs(end[i].x - start[i].x) < 1e-7);
+    CHECK(std::abs(end[i].y - start[i].y) < 1e-7);
+    CHECK(std::abs(end[i].theta - start[i].theta) < 1e-7);
+  }
+  CHECK(sim.kinetic_energy() < 1e-12);
+}
+
+TEST_CASE("body contact: a moving box pushes one of equal mass and passes its momentum on") {
+  Project p = read_project_text(R"(
+[[link]]
+name = "pusher"
+length = 0.1
+width = 0.05
+mass = 0.12
+scale = "iso_0.2"
+standalone = true
+
+[[link]]
+name = "object"
+length = 0.1
+width = 0.05
+mass = 0.12
+scale = "iso_0.2"
+standalone = true
+
+[[initial.body]]
+link = "pusher"
+position = [0.0, 0.0]
+velocity = [1.0, 0.0]
+
+[[initial.body]]
+link = "object"
+position = [0.12, 0.0]
+)",
+                                "push.toml", test::shipped_scales());
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  std::vector<Vec2> v;
+  std::vector<double> w;
+  std::vector<BodyContactForce> contacts;
+  // Step until the contact is over; the ground's friction (0.2 g) takes its
+  // small share over those steps.
+  int touching = 0, steps = 0;
+  for (; steps < 200; ++steps) {
+    sim.step();
+    sim.body_contacts(contacts);
+    if (!contacts.empty())
+      ++touching;
+    else if (touching > 0)
+      break;
+  }
+  REQUIRE(touching > 0);
+  sim.link_velocities(v, w);
+  const double lost = 0.2 * 9.81 * p.sim.time_step * steps;  // friction, both boxes, upper bound
+  INFO("after " << steps << " steps: pusher " << v[0].x << " m/s, object " << v[1].x << " m/s");
+  CHECK(v[1].x > 0.45);  // the object moves on at least the inelastic share
+  CHECK(v[0].x < 0.55);
+  CHECK(v[0].x >= -0.01);  // the pusher does not bounce back
+  CHECK(v[0].x + v[1].x <= 1.0);
+  CHECK(v[0].x + v[1].x >= 1.0 - 2 * lost - 0.01);
+  CHECK(std::abs(v[1].y) < 1e-6);
+}
+
+TEST_CASE("body contact: contact adds no energy (kinetic plus the penalty spring's never rises)") {
+  const double speed = GENERATE(1.0, 10.0);
+  const double heading = GENERATE(0.0, 20.0, 45.0);
+  INFO(speed << " m/s, heading " << heading << " deg");
+  Project p = box_at_wall(speed, heading, "box");
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  std::vector<BodyContactForce> contacts;
+  auto energy = [&] {
+    sim.body_contacts(contacts);
+    double e = sim.kinetic_energy();
+    for (const BodyContactForce& c : contacts)
+      if (c.contact.separation < 0)
+        e += 0.5 * p.world.contact_stiffness * c.contact.separation * c.contact.separation;
+    return e;
+  };
+  double last = energy(), start = last, most_rise = 0.0;
+  for (int i = 0; i < 800; ++i) {
+    sim.step();
+    const double e = energy();
+    most_rise = std::max(most_rise, e - last);
+    last = e;
+  }
+  CHECK(most_rise <= 1e-9 * start);
+  CHECK(last < 0.5 * start);  // the bounce lost energy (and the ground took some)
+}
+
+TEST_CASE("body contact: a Y robot's legs no longer pass through each other") {
+  const std::string text = R"(
+[[link]]
+name = "body"
+length = 0.1
+width = 0.05
+mass = 0.12
+scale = "iso_0.8"
+
+[[link]]
+name = "left"
+length = 0.1
+width = 0.03
+mass = 0.12
+scale = "iso_0.8"
+
+[[link]]
+name = "right"
+length = 0.1
+width = 0.03
+mass = 0.12
+scale = "iso_0.8"
+
+[[joint]]
+name = "left_hip"
+parent = "body"
+child = "left"
+parent_anchor = [-0.05, 0.025]
+child_anchor = [0.05, 0.0]
+rest_angle_deg = -40
+limits_deg = [-120, 120]
+
+[[joint]]
+name = "right_hip"
+parent = "body"
+child = "right"
+parent_anchor = [-0.05, -0.025]
+child_anchor = [0.05, 0.0]
+rest_angle_deg = 40
+limits_deg = [-120, 120]
+)";
+  auto closest = [&](bool self_collision) {
+    Project p = read_project_text(text, "y.toml", test::shipped_scales());
+    p.world.self_collision = self_collision;
+    SimModel model(p, test::shipped_scales());
+    Simulator sim(model);
+    // Swing both legs across the body's axis, toward each other.
+    sim.set_targets({deg_to_rad(30), deg_to_rad(-30)});
+    std::vector<LinkPose> pose;
+    ContactManifold m;
+    double deepest = 0.0;
+    const ConvexShape leg = box_shape({0.05, 0.015});
+    for (int i = 0; i < 1000; ++i) {
+      sim.step();
+      sim.link_poses(pose);
+      if (collide(leg, pose2(pose[1].origin(), pose[1].theta), leg,
+                  pose2(pose[2].origin(), pose[2].theta), 0.0, m))
+        for (int k = 0; k < m.count; ++k) deepest = std::min(deepest, m.separation[k]);
+    }
+    return deepest;
+  };
+  const double with = closest(true), without = closest(false);
+  INFO("deepest overlap of the legs: " << -1e3 * with << " mm with self-collision, "
+                                       << -1e3 * without << " mm without");
+  CHECK(with > -0.001);
+  CHECK(without < -0.01);
+}
