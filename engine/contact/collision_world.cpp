@@ -24,17 +24,42 @@ int piece_count(double length) {
 
 }  // namespace
 
+std::vector<ConvexShape> object_shapes(const WorldObject& o, Vec2 com) {
+  std::vector<ConvexShape> out;
+  for (const ObjectPart& part : o.parts) {
+    const Vec2 c = part.center - com;
+    if (part.shape == PartShape::box) {
+      out.push_back(box_shape({0.5 * part.size.x, 0.5 * part.size.y}, c, part.angle));
+    } else {
+      constexpr double core = 1e-4;
+      ConvexShape s = box_shape({0.5 * part.length + 1e-6, core}, c, part.angle);
+      s.radius = part.radius - core;
+      s.bound += s.radius;
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
 CollisionWorld build_collision_world(const Project& p) {
   CollisionWorld w;
-  for (const Link& l : p.links) w.links.push_back(box_shape({0.5 * l.length, 0.5 * l.width}));
+  w.link_count = static_cast<int>(p.links.size());
+  for (const Link& l : p.links) w.bodies.push_back({box_shape({0.5 * l.length, 0.5 * l.width})});
   const WorldSettings& world = p.world;
-  for (size_t i = 0; i < p.links.size(); ++i)
-    for (size_t j = i + 1; j < p.links.size(); ++j) {
-      const int a = static_cast<int>(i), b = static_cast<int>(j);
-      const bool allowed =
-          listed(world.collide_pairs, a, b) ||
-          (world.self_collision && !joined(p, a, b) && !listed(world.ignore_pairs, a, b));
-      if (allowed) w.link_pairs.push_back({a, b});
+  for (const WorldObject& o : world.objects)
+    w.bodies.push_back(object_shapes(o, object_mass(o).com));
+  for (const std::vector<ConvexShape>& parts : w.bodies) {
+    double b = 0.0;
+    for (const ConvexShape& s : parts) b = std::max(b, s.bound);
+    w.bound.push_back(b);
+  }
+  for (int a = 0; a < w.body_count(); ++a)
+    for (int b = a + 1; b < w.body_count(); ++b) {
+      bool allowed = true;  // objects touch everything
+      if (b < w.link_count)
+        allowed = listed(world.collide_pairs, a, b) ||
+                  (world.self_collision && !joined(p, a, b) && !listed(world.ignore_pairs, a, b));
+      if (allowed) w.body_pairs.push_back({a, b});
     }
   const std::vector<Obstacle> obstacles = static_obstacles(world);
   for (size_t k = 0; k < obstacles.size(); ++k) {
@@ -78,22 +103,26 @@ void find_contacts(const CollisionWorld& w, const std::vector<Pose2>& pose,
     for (int i = 0; i < m.count; ++i) out.push_back({a, b, m.point[i], m.normal, m.separation[i]});
   };
   // Bounding circles first: most pairs are far apart.
-  for (const auto& [a, b] : w.link_pairs) {
-    const double reach = w.links[a].bound + w.links[b].bound + margin[a] + margin[b];
+  for (const auto& [a, b] : w.body_pairs) {
+    const double reach = w.bound[a] + w.bound[b] + margin[a] + margin[b];
     const Vec2 d = pose[b].p - pose[a].p;
     if (dot(d, d) > reach * reach) continue;
-    if (collide(w.links[a], pose[a], w.links[b], pose[b], margin[a] + margin[b], m)) add(a, b);
+    for (const ConvexShape& sa : w.bodies[a])
+      for (const ConvexShape& sb : w.bodies[b])
+        if (collide(sa, pose[a], sb, pose[b], margin[a] + margin[b], m)) add(a, b);
   }
   for (size_t k = 0; k < w.statics.size(); ++k)
-    for (size_t l = 0; l < w.links.size(); ++l) {
-      const double reach = w.statics[k].bound + w.links[l].bound + margin[l];
+    for (int l = 0; l < w.body_count(); ++l) {
+      const double reach = w.statics[k].bound + w.bound[l] + margin[l];
       const Vec2 d = pose[l].p - w.static_pose[k].p;
       if (dot(d, d) > reach * reach) continue;
       // The piece as A: Box2D then works in the piece's small frame. The
-      // normal is flipped to point from the link to the obstacle.
-      if (!collide(w.statics[k], w.static_pose[k], w.links[l], pose[l], margin[l], m)) continue;
-      m.normal = -m.normal;
-      add(static_cast<int>(l), -1 - static_cast<int>(k));
+      // normal is flipped to point from the body to the obstacle.
+      for (const ConvexShape& s : w.bodies[l]) {
+        if (!collide(w.statics[k], w.static_pose[k], s, pose[l], margin[l], m)) continue;
+        m.normal = -m.normal;
+        add(l, -1 - static_cast<int>(k));
+      }
     }
 }
 

@@ -49,9 +49,58 @@ struct WallGrid {
 // The grid's walls as boxes: each row's runs of '#' merged into one box.
 std::vector<Obstacle> grid_walls(const WallGrid& grid);
 
+// A movable rigid object: one or more parts (boxes and capsules) of uniform
+// areal density in its frame, resting on the ground with isotropic friction
+// (the same law and code as a link's) and touching links, walls and objects.
+enum class PartShape { box, capsule };
+
+struct ObjectPart {
+  PartShape shape = PartShape::box;
+  Vec2 center;          // m, in the object's frame
+  double angle = 0.0;   // rad
+  Vec2 size;            // box: full sides, m
+  double length = 0.0;  // capsule: between the centres of its end circles, m
+  double radius = 0.0;  // capsule, m
+
+  double area() const;
+  SQUAMA_DEFAULT_EQUALITY(ObjectPart);
+};
+
+struct WorldObject {
+  std::string name;
+  std::vector<ObjectPart> parts;
+  double mass = 0.1;              // kg
+  double friction = 0.5;          // isotropic ground coefficient
+  Vec2 position;                  // m, the object's frame origin in the world
+  double heading = 0.0;           // rad
+  Vec2 velocity;                  // m/s, of the frame origin
+  double angular_velocity = 0.0;  // rad/s
+  int line = 0;
+
+  SQUAMA_DEFAULT_EQUALITY(WorldObject);
+};
+
+// Uniform areal density: the centre of mass in the object's frame and the
+// moment of inertia about it (z axis).
+struct PlanarMass {
+  Vec2 com;
+  double inertia = 0.0;  // kg m^2
+};
+PlanarMass object_mass(const WorldObject& object);
+
+// Ground contact points of one part in the object's frame, with their share of
+// the part's area: 2 x 2 Gauss points of its rectangle (a capsule's of equal
+// area), which reproduce a uniformly loaded rectangle's friction moment.
+struct GroundPoint {
+  Vec2 at;
+  double share = 0.0;
+};
+std::vector<GroundPoint> part_ground_points(const ObjectPart& part);
+
 struct WorldSettings {
   std::vector<Obstacle> obstacles;
   WallGrid grid;
+  std::vector<WorldObject> objects;
   // Links of the robot touch each other, except two links joined by a joint;
   // ignore_pairs removes more pairs, collide_pairs puts jointed pairs back.
   bool self_collision = true;

@@ -102,6 +102,29 @@ void write_world(Out& o, const Project& p) {
     o.kv("origin", toml_vec2(w.grid.origin));
     o.kv("rows", toml_strings(w.grid.rows));
   }
+  for (const WorldObject& ob : w.objects) {
+    o.section("[[world.object]]");
+    o.str("name", ob.name);
+    o.str("shape", "compound");
+    o.num("mass", ob.mass);
+    o.num("friction", ob.friction);
+    o.kv("position", toml_vec2(ob.position));
+    o.kv("heading_deg", deg(ob.heading));
+    o.kv("velocity", toml_vec2(ob.velocity));
+    o.kv("angular_velocity_deg", deg(ob.angular_velocity));
+    for (const ObjectPart& part : ob.parts) {
+      o.section("[[world.object.part]]");
+      o.str("shape", part.shape == PartShape::box ? "box" : "capsule");
+      o.kv("center", toml_vec2(part.center));
+      o.kv("angle_deg", deg(part.angle));
+      if (part.shape == PartShape::box) {
+        o.kv("size", toml_vec2(part.size));
+      } else {
+        o.num("length", part.length);
+        o.num("radius", part.radius);
+      }
+    }
+  }
   for (const Obstacle& ob : w.obstacles) {
     o.section("[[world.obstacle]]");
     if (ob.shape == ObstacleShape::box) {

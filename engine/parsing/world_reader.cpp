@@ -45,6 +45,66 @@ Vec2 read_point(TomlTable& t, const std::string& key) {
   return {v[0], v[1]};
 }
 
+// One part's shape fields (box: size; capsule: length, radius) from `t`.
+ObjectPart read_part_shape(TomlTable& t, const std::string& shape) {
+  ObjectPart part;
+  auto side = [&](const std::string& key, double v) {
+    if (!(v >= 1e-3 && v <= 100))
+      t.fail(key, fmt::format("must be within 1e-3 .. 100 m (got {})", v));
+    return v;
+  };
+  if (shape == "box") {
+    part.shape = PartShape::box;
+    std::vector<double> size = t.numbers_fixed("size", 2);
+    part.size = {side("size", size[0]), side("size", size[1])};
+  } else {
+    part.shape = PartShape::capsule;
+    part.length = t.non_negative_or("length", 0.0);
+    if (part.length > 100)
+      t.fail("length", fmt::format("must be at most 100 m (got {})", part.length));
+    part.radius = side("radius", t.positive("radius"));
+  }
+  return part;
+}
+
+WorldObject read_object(TomlTable& o, const Project& p, const WorldSettings& w) {
+  WorldObject ob;
+  ob.line = o.line();
+  ob.name = o.string("name");
+  if (ob.name.empty()) o.fail("name", "must not be empty");
+  for (const WorldObject& other : w.objects)
+    if (other.name == ob.name) o.fail("name", fmt::format("duplicate object name '{}'", ob.name));
+  if (p.link_index(ob.name) >= 0) o.fail("name", fmt::format("'{}' already names a link", ob.name));
+  const std::string shape = o.choice_or("shape", {"box", "capsule", "compound"}, "box");
+  if (shape == "compound") {
+    for (TomlTable& part : o.table_array("part")) {
+      ObjectPart pt = read_part_shape(part, part.choice_or("shape", {"box", "capsule"}, "box"));
+      pt.center = part.has("center") ? read_point(part, "center") : Vec2{};
+      if (!part.has("center")) part.allow("center");
+      pt.angle = deg_to_rad(part.number_or("angle_deg", 0.0));
+      part.finish();
+      ob.parts.push_back(pt);
+    }
+    if (ob.parts.empty())
+      o.fail("shape", "a compound object needs at least one [[world.object.part]]");
+    if (ob.parts.size() > 16) o.fail("part", "a compound object has at most 16 parts");
+  } else {
+    ob.parts.push_back(read_part_shape(o, shape));
+  }
+  ob.mass = o.positive("mass");
+  if (ob.mass < 1e-6 || ob.mass > 1e4)
+    o.fail("mass", fmt::format("must be within 1e-6 .. 1e4 kg (got {})", ob.mass));
+  ob.friction = o.positive_or("friction", ob.friction);
+  if (ob.friction > 10) o.fail("friction", fmt::format("must be at most 10 (got {})", ob.friction));
+  ob.position = read_point(o, "position");
+  ob.heading = deg_to_rad(o.number_or("heading_deg", 0.0));
+  ob.velocity = o.has("velocity") ? read_point(o, "velocity") : Vec2{};
+  if (!o.has("velocity")) o.allow("velocity");
+  ob.angular_velocity = deg_to_rad(o.number_or("angular_velocity_deg", 0.0));
+  o.finish();
+  return ob;
+}
+
 }  // namespace
 
 void read_world(TomlTable& root, Project& p) {
@@ -99,6 +159,13 @@ void read_world(TomlTable& root, Project& p) {
     o.finish();
     w.obstacles.push_back(ob);
   }
+  for (TomlTable& o : t->table_array("object")) {
+    if (contact)
+      o.fail_table(
+          "objects are planar only: contact mode (simulation.mode = \"contact\") has a flat ground "
+          "alone");
+    w.objects.push_back(read_object(o, p, w));
+  }
   if (auto g = t->subtable("grid")) {
     if (contact)
       g->fail_table(
@@ -151,10 +218,30 @@ void check_world_start(const Project& p) {
   if (world.empty()) return;
   std::vector<Pose2> pose;
   for (const LinkPose& l : rest_poses(p)) pose.push_back(pose2(l.origin(), l.theta));
+  for (const WorldObject& o : p.world.objects)
+    pose.push_back(pose2(o.position + rotate(object_mass(o).com, o.heading), o.heading));
   std::vector<BodyContact> found;
-  find_contacts(world, pose, std::vector<double>(p.links.size(), 0.0), found);
+  find_contacts(world, pose, std::vector<double>(pose.size(), 0.0), found);
+  const int n = static_cast<int>(p.links.size());
+  auto body_name = [&](int body) {
+    return body < n ? fmt::format("link '{}'", p.links[body].name)
+                    : fmt::format("object '{}'", p.world.objects[body - n].name);
+  };
   for (const BodyContact& c : found) {
     if (c.separation > -1e-4) continue;
+    if (c.a >= n || c.b >= n) {
+      // An object in anything: name the object's own line.
+      const int k = (c.a >= n ? c.a : c.b) - n;
+      const std::string other =
+          c.b < 0 ? (world.static_obstacle[-1 - c.b] >= static_cast<int>(p.world.obstacles.size())
+                         ? std::string("a wall of the grid")
+                         : fmt::format("obstacle {}", world.static_obstacle[-1 - c.b] + 1))
+                  : body_name(c.a >= n ? c.b : c.a);
+      throw_user_error(
+          p.source_file, p.world.objects[k].line, fmt::format("world.object[{}]", k + 1),
+          fmt::format("object '{}' overlaps {} by {:.1f} mm at the start; move it (position)",
+                      p.world.objects[k].name, other, -1e3 * c.separation));
+    }
     const Link& a = p.links[c.a];
     if (c.b < 0) {
       const int k = world.static_obstacle[-1 - c.b];

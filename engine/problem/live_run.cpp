@@ -23,9 +23,13 @@ LiveRun::LiveRun(const SimModel& model, LiveRunOptions options, ActionRule polic
   reset();
 }
 
-void LiveRun::set_speed(double speed) { options_.speed = std::clamp(speed, 1e-3, 1e3); }
+void LiveRun::set_speed(double speed) {
+  options_.speed = std::clamp(speed, 1e-3, 1e3);
+}
 
-void LiveRun::set_frame_dt(double seconds) { options_.frame_dt = std::clamp(seconds, 0.0, 0.25); }
+void LiveRun::set_frame_dt(double seconds) {
+  options_.frame_dt = std::clamp(seconds, 0.0, 0.25);
+}
 
 const char* LiveRun::controller() const {
   if (nav_) return policy_ ? "policy" : "zero actions (no policy)";
@@ -55,17 +59,27 @@ void LiveRun::record() {
   sim.link_poses(f.links);
   sim.link_transforms(f.bodies);
   if (!sim.model().contact_mode())  // planar bodies move in z = 0: show them resting on the ground
-    for (size_t i = 0; i < f.bodies.size(); ++i) f.bodies[i].p[2] += 0.5 * sim.model().project().links[i].height;
+    for (size_t i = 0; i < f.bodies.size(); ++i)
+      f.bodies[i].p[2] += 0.5 * sim.model().project().links[i].height;
   f.com = sim.center_of_mass();
   sim.contact_forces(force_buffer_);
   if (nav_) {
     f.targets.push_back(nav_->target());
     f.targets_reached = nav_->nav_metrics().targets_reached;
   }
+  sim.object_poses(f.objects);
   const std::vector<ContactPoint>& contacts = sim.model().contacts();
+  const int n = sim.model().link_count();
   f.forces.reserve(contacts.size());
-  for (size_t c = 0; c < contacts.size(); ++c)
-    f.forces.push_back({f.links[contacts[c].link].to_world(contacts[c].local), force_buffer_[c]});
+  for (size_t c = 0; c < contacts.size(); ++c) {
+    const int body = contacts[c].link;
+    // An object's contact points sit in its centre-of-mass frame.
+    const Vec2 at = body < n
+                        ? f.links[body].to_world(contacts[c].local)
+                        : f.objects[body - n].to_world(
+                              sim.model().object_mass_properties(body - n).com + contacts[c].local);
+    f.forces.push_back({at, force_buffer_[c]});
+  }
   history_.push_back(std::move(f));
   if (history_.size() > options_.history_frames) history_.pop_front();
   cursor_ = history_.size() - 1;
@@ -131,7 +145,9 @@ void LiveRun::simulate_to(double t) {
   if (t > sim_goal_) simulate(t - sim_goal_);
 }
 
-void LiveRun::scrub(size_t index) { cursor_ = std::min(index, history_.size() - 1); }
+void LiveRun::scrub(size_t index) {
+  cursor_ = std::min(index, history_.size() - 1);
+}
 
 void LiveRun::scrub_to_time(double t) {
   auto after = std::upper_bound(history_.begin(), history_.end(), t + 1e-9,

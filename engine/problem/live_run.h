@@ -35,6 +35,7 @@ struct LiveFrame {
   double t = 0.0;                    // s, simulated time
   std::vector<LinkPose> links;       // one per link
   std::vector<LinkPose3> bodies;     // the same links in 3D (lift and tilt in contact mode)
+  std::vector<LinkPose> objects;     // planar mode: one per [[world.object]], its frame
   Vec2 com;                          // m
   std::vector<ContactForce> forces;  // model().contacts() order
   std::vector<Vec2> targets;         // task targets (empty for open-loop gaits)

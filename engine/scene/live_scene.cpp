@@ -36,6 +36,7 @@ RobotOverlay live_overlay(const Project& p, const LiveFrame& f, const std::vecto
   overlay.metres_per_newton = force_arrow_scale(p);
   for (const ContactForce& c : f.forces) overlay.forces.push_back({c.at, c.force});
   overlay.targets = f.targets;
+  overlay.objects = f.objects;
   if (p.task.type == TaskType::point_navigation) overlay.target_radius = p.task.arrival_radius;
   return overlay;
 }

@@ -21,7 +21,9 @@ void add_grid(Scene& s, const Extent& e) {
 
 }  // namespace
 
-double grid_spacing(double size) { return nice_step(size / 8.0); }
+double grid_spacing(double size) {
+  return nice_step(size / 8.0);
+}
 
 Scene scene_from_poses(const Project& p, const std::vector<LinkPose>& poses,
                        const RobotOverlay& overlay) {
@@ -31,15 +33,50 @@ Scene scene_from_poses(const Project& p, const std::vector<LinkPose>& poses,
   // Obstacles first: links draw over them.
   for (const Obstacle& o : static_obstacles(p.world)) {
     if (o.shape == ObstacleShape::box)
-      s.boxes.push_back({o.center, o.angle, {0.5 * o.size.x, 0.5 * o.size.y}, palette::obstacle_fill,
+      s.boxes.push_back({o.center,
+                         o.angle,
+                         {0.5 * o.size.x, 0.5 * o.size.y},
+                         palette::obstacle_fill,
                          palette::obstacle_outline});
     else
       s.polylines.push_back({{o.from, o.to}, palette::obstacle_outline, 3.0f});
   }
+  const std::vector<WorldObject>& objects = p.world.objects;
+  for (size_t k = 0; k < objects.size(); ++k) {
+    const WorldObject& o = objects[k];
+    const LinkPose q = overlay.objects.size() == objects.size()
+                           ? overlay.objects[k]
+                           : LinkPose{o.position.x, o.position.y, o.heading};
+    for (const ObjectPart& part : o.parts) {
+      const Vec2 c = q.to_world(part.center);
+      const double theta = q.theta + part.angle;
+      if (part.shape == PartShape::box) {
+        s.boxes.push_back({c,
+                           theta,
+                           {0.5 * part.size.x, 0.5 * part.size.y},
+                           palette::object_fill,
+                           palette::object_outline});
+      } else {
+        const Vec2 half = rotate({0.5 * part.length, 0.0}, theta);
+        s.boxes.push_back({c,
+                           theta,
+                           {0.5 * part.length, part.radius},
+                           palette::object_fill,
+                           palette::object_fill,
+                           0.0f});
+        for (Vec2 end : {c - half, c + half})
+          s.circles.push_back(
+              {end, part.radius, palette::object_fill, palette::object_outline, 1.5f});
+      }
+    }
+  }
   for (size_t i = 0; i < p.links.size(); ++i) {
     const Link& l = p.links[i];
     const LinkPose& q = poses[i];
-    s.boxes.push_back({q.origin(), q.theta, {0.5 * l.length, 0.5 * l.width}, palette::link_fill,
+    s.boxes.push_back({q.origin(),
+                       q.theta,
+                       {0.5 * l.length, 0.5 * l.width},
+                       palette::link_fill,
                        palette::link_outline});
     double d = i < p.design.orientation.size() ? p.design.orientation[i] : 0.0;
     Vec2 mid = q.to_world({0.25 * l.length, 0.0});
@@ -70,8 +107,11 @@ Scene scene_from_poses(const Project& p, const std::vector<LinkPose>& poses,
   add_grid(grid, s.extent);
   s.polylines.insert(s.polylines.begin(), grid.polylines.begin(), grid.polylines.end());
   if (!s.title.empty())
-    s.labels.push_back({{s.extent.min.x + 0.03 * 2 * half, s.extent.max.y - 0.03 * 2 * half}, s.title,
-                        palette::ink, Align::left, 14.0f});
+    s.labels.push_back({{s.extent.min.x + 0.03 * 2 * half, s.extent.max.y - 0.03 * 2 * half},
+                        s.title,
+                        palette::ink,
+                        Align::left,
+                        14.0f});
   return s;
 }
 

@@ -27,6 +27,7 @@ struct RobotOverlay {
   std::vector<Vec2> targets;              // world points, m
   double target_radius = 0.02;            // m
   bool link_labels = true;
+  std::vector<LinkPose> objects;  // per [[world.object]] its frame's pose; empty: the initial poses
 };
 
 // `poses` holds one pose per link of `project` (same order); the design

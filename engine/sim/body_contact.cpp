@@ -43,7 +43,7 @@ void BodyContactElement::calcForce(const State& state, Vector_<SpatialVec>& body
   auto& cache =
       static_cast<Value<BodyContactCache>&>(impl_.forces.updCacheEntry(state, cache_)).upd();
   const Project& p = model_.project();
-  const int n = model_.link_count();
+  const int n = world_.body_count();
   const double h = p.sim.time_step;
   cache.pose.resize(n);
   cache.velocity.resize(n);
@@ -59,7 +59,7 @@ void BodyContactElement::calcForce(const State& state, Vector_<SpatialVec>& body
     // How far the link's farthest point can move in a step, twice over
     // (accelerations within the step), plus 0.1 mm.
     cache.margin[i] =
-        2.0 * h * (norm(cache.velocity[i]) + std::abs(cache.omega[i]) * world_.links[i].bound) +
+        2.0 * h * (norm(cache.velocity[i]) + std::abs(cache.omega[i]) * world_.bound[i]) +
         1e-4;
   }
   find_contacts(world_, cache.pose, cache.margin, cache.found);
@@ -87,8 +87,8 @@ void BodyContactElement::calcForce(const State& state, Vector_<SpatialVec>& body
     const Vec2 rel = point_velocity(c.b, c.point) - point_velocity(c.a, c.point);
     s.vn = dot(rel, c.normal);
     s.vt = dot(rel, t);
-    const double ma = p.links[c.a].mass;
-    const double reduced = c.b < 0 ? ma : ma * p.links[c.b].mass / (ma + p.links[c.b].mass);
+    const double ma = model_.body_mass(c.a);
+    const double reduced = c.b < 0 ? ma : ma * model_.body_mass(c.b) / (ma + model_.body_mass(c.b));
     const double k = w.contact_stiffness;
     s.damping = 2.0 * w.contact_damping_ratio * std::sqrt(k * reduced) + k * h;
     s.fn = -k * c.separation - s.damping * s.vn;

@@ -16,8 +16,9 @@ Vector& vector_value(AbstractValue& v) { return static_cast<Value<Vector>&>(v).u
 }  // namespace
 
 void FrictionElement::realizeTopology(State& state) const {
-  Vector init(2 * model_.link_count(), 0.0);
-  for (int i = 0; i < model_.link_count(); ++i) init[2 * i] = 1.0;
+  // Objects (after the links) keep orientation 0: their friction is isotropic.
+  Vector init(2 * model_.body_count(), 0.0);
+  for (int i = 0; i < model_.body_count(); ++i) init[2 * i] = 1.0;
   orientation_var_ = impl_.forces.allocateDiscreteVariable(state, Stage::Dynamics, new Value<Vector>(init));
   samples_cache_ = impl_.forces.allocateCacheEntry(
       state, Stage::Velocity, Stage::Dynamics,

@@ -104,7 +104,7 @@ void update_planar_kinematics(const SimModel& model, SimState& s) {
   const SimModelImpl& m = model.impl();
   const SimTK::State& st = s.state;
   const Project& p = model.project();
-  for (int i = 0; i < model.link_count(); ++i) {
+  for (int i = 0; i < model.body_count(); ++i) {
     const SimTK::Vec3& o = m.matter.getMobilizedBody(m.link_body[i]).getBodyOriginLocation(st);
     s.origin[i] = {o[0], o[1]};
   }

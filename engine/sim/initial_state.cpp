@@ -23,12 +23,15 @@ void allocate_workspace(const SimModel& model, SimState& s) {
   s.zero_udot = 0.0;
   s.residual.resize(m.nu);
   s.columns.reserve(m.nu);
-  s.origin.resize(model.link_count());
+  s.origin.resize(model.body_count());
   for (int i = 0; i < model.link_count(); ++i) {
     const Link& l = model.project().links[i];
-    int root = model.topology().roots[model.topology().body_of_link[i]];
     s.inertia.push_back({l.mass, l.mass * (l.length * l.length + l.width * l.width) / 12.0,
-                         m.root_u[i], root, m.joints_to_root[i]});
+                         m.root_u[i], m.root_of[i], m.joints_to_root[i]});
+  }
+  for (int k = 0; k < model.object_count(); ++k) {
+    const int i = model.link_count() + k;
+    s.inertia.push_back({model.body_mass(i), model.object_mass_properties(k).inertia, m.root_u[i], i, {}});
   }
   for (SimTK::UIndex k : m.joint_u) s.joint_u.push_back(k);
   s.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m.nu);
@@ -81,6 +84,17 @@ void set_initial_state(const SimModel& model, const std::vector<double>& orienta
     double w = init.angular_velocity;
     b.setUToFitVelocity(st, SimTK::SpatialVec(SimTK::Vec3(0, 0, w),
                                               SimTK::Vec3(init.velocity.x - w * r.y, init.velocity.y + w * r.x, 0)));
+  }
+  // Objects: the body frame sits at the centre of mass, `com` in the object's frame.
+  for (int k = 0; k < model.object_count(); ++k) {
+    const WorldObject& o = p.world.objects[k];
+    const SimTK::MobilizedBody& b = m.matter.getMobilizedBody(m.link_body[model.link_count() + k]);
+    const Vec2 r = rotate(model.object_mass_properties(k).com, o.heading);
+    const Vec2 c = o.position + r;
+    b.setQToFitTransform(st, SimTK::Transform(SimTK::Rotation(o.heading, SimTK::ZAxis), SimTK::Vec3(c.x, c.y, 0)));
+    const double w = o.angular_velocity;
+    b.setUToFitVelocity(st, SimTK::SpatialVec(SimTK::Vec3(0, 0, w),
+                                              SimTK::Vec3(o.velocity.x - w * r.y, o.velocity.y + w * r.x, 0)));
   }
   s.targets.assign(model.joint_count(), 0.0);
   SimTK::Vector& servo = m.servo->upd_servo_state(st);

@@ -78,6 +78,17 @@ void contact_forces(const SimModel& model, const SimTK::State& st, std::vector<V
   model.impl().friction->contact_forces(st, out);
 }
 
+void object_poses(const SimModel& model, const SimTK::State& st, std::vector<LinkPose>& out) {
+  out.clear();
+  model.impl().system.realize(st, SimTK::Stage::Position);
+  for (int k = 0; k < model.object_count(); ++k) {
+    const SimTK::Transform& X = body(model, model.link_count() + k).getBodyTransform(st);
+    const double theta = std::atan2(X.R().x()[1], X.R().x()[0]);
+    const Vec2 frame = Vec2{X.p()[0], X.p()[1]} - rotate(model.object_mass_properties(k).com, theta);
+    out.push_back({frame.x, frame.y, theta});
+  }
+}
+
 void body_contacts(const SimModel& model, const SimTK::State& st, std::vector<BodyContactForce>& out) {
   out.clear();
   const BodyContactElement* e = model.impl().body_contact;

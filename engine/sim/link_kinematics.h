@@ -22,6 +22,8 @@ void link_velocities(const SimModel& model, const SimTK::State& st, std::vector<
 Vec2 center_of_mass(const SimModel& model, const SimTK::State& st);
 double kinetic_energy(const SimModel& model, const SimTK::State& st);
 void contact_forces(const SimModel& model, const SimTK::State& st, std::vector<Vec2>& out);
+// Planar mode: each world object's frame (not its centre of mass), world.
+void object_poses(const SimModel& model, const SimTK::State& st, std::vector<LinkPose>& out);
 void body_contacts(const SimModel& model, const SimTK::State& st, std::vector<BodyContactForce>& out);
 
 }  // namespace squama

@@ -10,7 +10,7 @@ void point_jacobian(const SimModel& model, const SimState& s, int link, Vec2 pw,
   const SimModelImpl& m = model.impl();
   cols.clear();
   const int ru = m.root_u[link];
-  const int root = model.topology().roots[model.topology().body_of_link[link]];
+  const int root = m.root_of[link];
   const Vec2 o = s.origin[root];
   Jc(0, ru) = -(pw.y - o.y);
   Jc(1, ru) = pw.x - o.x;

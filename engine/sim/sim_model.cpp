@@ -68,11 +68,26 @@ SimModel::SimModel(const Project& project, const ScaleLibrary& scales)
                       " keeps friction dissipative)");
   }
   contacts_ = contact_mode() ? ground_contact_points(project) : planar_contact_points(project);
+  // Objects: isotropic friction through the same law, on 2 x 2 Gauss points
+  // per part (body frames at their centres of mass).
+  for (int k = 0; k < object_count(); ++k) {
+    const WorldObject& o = project.world.objects[k];
+    FrictionProfile mu;
+    mu.fill(o.friction);
+    polygons_.push_back(make_friction_polygon(mu));
+    object_mass_.push_back(object_mass(o));
+    double area = 0.0;
+    for (const ObjectPart& part : o.parts) area += part.area();
+    for (const ObjectPart& part : o.parts)
+      for (const GroundPoint& g : part_ground_points(part))
+        contacts_.push_back({n + k, g.at - object_mass_[k].com, 0.0,
+                             o.mass * project.sim.gravity * g.share * part.area() / area, 0.0, 0.0});
+  }
   steps_per_control_ =
       static_cast<int>(std::lround(1.0 / (project.sim.control_rate * project.sim.time_step)));
 
   SimModelImpl& m = *impl_;
-  m.link_body.resize(n);
+  m.link_body.resize(body_count());
   // Planar mode: the ground plane is horizontal and hinge axes vertical, so
   // gravity does no work; each link carries its own weight (normal force m g).
   // Contact mode: free roots in 3D under gravity, on penalty ground contacts.
@@ -92,6 +107,12 @@ SimModel::SimModel(const Project& project, const ScaleLibrary& scales)
                              planar_frame(jt.child_anchor));
       m.link_body[link] = pin.getMobilizedBodyIndex();
     }
+  }
+  for (int k = 0; k < object_count(); ++k) {
+    const double I = object_mass_[k].inertia;
+    const Body::Rigid body(MassProperties(project.world.objects[k].mass, Vec3(0), Inertia(0.5 * I, 0.5 * I, I)));
+    MobilizedBody::Planar free(m.matter.Ground(), Transform(), body, Transform());
+    m.link_body[n + k] = free.getMobilizedBodyIndex();
   }
   if (contact_mode()) Force::Gravity(m.forces, m.matter, -ZAxis, project.sim.gravity);
   auto* friction = new FrictionElement(*this, m);
@@ -114,17 +135,20 @@ SimModel::SimModel(const Project& project, const ScaleLibrary& scales)
     m.joint_u.push_back(b.getFirstUIndex(s));
     m.joint_q.push_back(b.getFirstQIndex(s));
   }
-  SQUAMA_ASSERT(m.nu == planar_dofs(topology_, project) + (contact_mode() ? 3 * topology_.body_count() : 0),
+  SQUAMA_ASSERT(m.nu == planar_dofs(topology_, project) + 3 * object_count() +
+                           (contact_mode() ? 3 * topology_.body_count() : 0),
                 "DOF count");
-  m.joints_to_root.resize(n);
-  m.root_u.resize(n);
-  for (int i = 0; i < n; ++i) {
+  m.joints_to_root.resize(body_count());
+  m.root_u.resize(body_count());
+  m.root_of.resize(body_count());
+  for (int i = 0; i < body_count(); ++i) {
     int link = i;
-    while (topology_.parent_joint[link] >= 0) {
+    while (link < n && topology_.parent_joint[link] >= 0) {
       m.joints_to_root[i].push_back(topology_.parent_joint[link]);
       link = project.joints[topology_.parent_joint[link]].parent;
     }
     m.root_u[i] = m.matter.getMobilizedBody(m.link_body[link]).getFirstUIndex(s);
+    m.root_of[i] = link;
   }
 }
 

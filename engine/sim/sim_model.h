@@ -20,9 +20,9 @@
 
 namespace squama {
 
-// One friction contact: a point in a link frame carrying part of its weight.
+// One friction contact: a point in a body frame carrying part of its weight.
 struct ContactPoint {
-  int link = -1;
+  int link = -1;     // the body: a link, or link_count() + k for object k
   Vec2 local;        // m, link frame (x, y)
   double z = 0.0;    // m, link frame height (contact mode: the bottom face)
   double fn = 0.0;   // N: the normal force (planar), the static share of the weight (contact)
@@ -44,6 +44,16 @@ class SimModel {
   const Topology& topology() const { return topology_; }
   int link_count() const { return static_cast<int>(project_.links.size()); }
   int joint_count() const { return static_cast<int>(project_.joints.size()); }
+  // Planar mode's movable objects ([[world.object]]) are bodies after the
+  // links: body i < link_count() is link i, body link_count() + k object k.
+  int object_count() const { return static_cast<int>(project_.world.objects.size()); }
+  int body_count() const { return link_count() + object_count(); }
+  double body_mass(int body) const {
+    return body < link_count() ? project_.links[body].mass : project_.world.objects[body - link_count()].mass;
+  }
+  // Object k's centre of mass (its Simbody body frame's origin) in its own
+  // frame, and its inertia about it.
+  const PlanarMass& object_mass_properties(int k) const { return object_mass_[k]; }
   const std::vector<ContactPoint>& contacts() const { return contacts_; }
   const FrictionPolygon& polygon(int link) const { return polygons_[link]; }
   const FrictionLaw& friction_law() const { return law_; }
@@ -76,6 +86,7 @@ class SimModel {
   std::vector<ServoParams> servos_;
   FrictionLaw law_;
   CollisionWorld collision_;
+  std::vector<PlanarMass> object_mass_;
   int steps_per_control_ = 500;
   std::unique_ptr<SimModelImpl> impl_;
   mutable std::atomic<int> users_{0};

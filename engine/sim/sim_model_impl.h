@@ -16,7 +16,7 @@ struct SimModelImpl {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
-  std::vector<SimTK::MobilizedBodyIndex> link_body;  // per link
+  std::vector<SimTK::MobilizedBodyIndex> link_body;  // per body: the links, then the objects
   std::vector<SimTK::UIndex> joint_u;                // per joint, global U index
   std::vector<SimTK::QIndex> joint_q;                // per joint, global Q index
   const FrictionElement* friction = nullptr;         // owned by the force subsystem
@@ -25,8 +25,10 @@ struct SimModelImpl {
   int nu = 0;
   // Per link: the joints from it up to its body's root (nearest first), and
   // the root's first U index (Planar: omega, vx, vy).
+  // (per body, objects included)
   std::vector<std::vector<int>> joints_to_root;
   std::vector<int> root_u;
+  std::vector<int> root_of;  // per body: the body index of its root (an object is its own)
 };
 
 }  // namespace squama

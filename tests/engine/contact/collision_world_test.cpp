@@ -34,7 +34,7 @@ TEST_CASE("collision world: a 1 m wall becomes 5 pieces of 0.2 m that tile it") 
     CHECK(w.static_pose[k].p.y == Approx(0.2 - 0.5 + 0.1 + 0.2 * static_cast<double>(k)).margin(1e-12));
     CHECK(w.statics[k].bound == Approx(std::hypot(0.1, 0.02)));
   }
-  CHECK(w.link_pairs.empty());  // one link
+  CHECK(w.body_pairs.empty());  // one link
 }
 
 TEST_CASE("collision world: a link reaches a wall only within its margin; the normal points into the wall") {

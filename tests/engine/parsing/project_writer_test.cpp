@@ -24,6 +24,8 @@ Project content(Project p) {
   for (BodyInitial& b : p.initial.bodies) b.line = 0;
   p.world.line = 0;
   for (Obstacle& o : p.world.obstacles) o.line = 0;
+  for (WorldObject& o : p.world.objects) o.line = 0;
+  p.world.grid.line = 0;
   return p;
 }
 

@@ -63,12 +63,12 @@ std::string error_of(const std::string& extra) {
 }  // namespace
 
 TEST_CASE("world: links touch unless jointed; ignore_pairs and collide_pairs change the pairs") {
-  CHECK(build_collision_world(read("")).link_pairs == std::vector<std::array<int, 2>>{{0, 2}});
+  CHECK(build_collision_world(read("")).body_pairs == std::vector<std::array<int, 2>>{{0, 2}});
   CHECK(
-      build_collision_world(read("[world]\nignore_pairs = [[\"c\", \"a\"]]\n")).link_pairs.empty());
-  CHECK(build_collision_world(read("[world]\ncollide_pairs = [[\"a\", \"b\"]]\n")).link_pairs ==
+      build_collision_world(read("[world]\nignore_pairs = [[\"c\", \"a\"]]\n")).body_pairs.empty());
+  CHECK(build_collision_world(read("[world]\ncollide_pairs = [[\"a\", \"b\"]]\n")).body_pairs ==
         std::vector<std::array<int, 2>>{{0, 1}, {0, 2}});
-  CHECK(build_collision_world(read("[world]\nself_collision = false\n")).link_pairs.empty());
+  CHECK(build_collision_world(read("[world]\nself_collision = false\n")).body_pairs.empty());
   // Contact mode has no body contact.
   CHECK_FALSE(read("[simulation]\nmode = \"contact\"\n").world.self_collision);
 }
@@ -118,13 +118,42 @@ angle_deg = 33
 shape = "segment"
 from = [-1.0, 0.5]
 to = [-0.5, 0.9]
+
+[[world.object]]
+name = "capsule"
+shape = "capsule"
+length = 0.07
+radius = 0.011
+mass = 0.033
+friction = 0.27
+position = [0.4, -0.6]
+heading_deg = 17
+velocity = [0.1, 0.2]
+angular_velocity_deg = 45
+
+[[world.object]]
+name = "tee"
+shape = "compound"
+mass = 0.2
+position = [-0.6, -0.6]
+[[world.object.part]]
+shape = "box"
+size = [0.12, 0.03]
+[[world.object.part]]
+shape = "box"
+center = [0.0, -0.05]
+angle_deg = 90
+size = [0.08, 0.03]
 )");
+  REQUIRE(p.world.objects.size() == 2);
+  CHECK(p.world.objects[1].parts.size() == 2);
   Project q = read_project_text(project_to_toml(p), "saved.toml", test::shipped_scales());
   auto strip = [](Project x) {
     x.source_file.clear();
     x.world.line = 0;
     x.world.grid.line = 0;
     for (Obstacle& o : x.world.obstacles) o.line = 0;
+    for (WorldObject& o : x.world.objects) o.line = 0;
     for (Link& l : x.links) l.line = 0;
     for (Joint& j : x.joints) j.line = 0;
     x.initial.all.line = 0;

@@ -303,3 +303,166 @@ limits_deg = [-120, 120]
   CHECK(with > -0.001);
   CHECK(without < -0.01);
 }
+
+namespace {
+
+// The pusher link of the momentum test and one [[world.object]] after it.
+Project link_and_object(const std::string& object, double link_speed) {
+  return read_project_text(fmt::format(R"(
+[[link]]
+name = "pusher"
+length = 0.1
+width = 0.05
+mass = 0.12
+scale = "iso_0.2"
+
+[initial]
+velocity = [{}, 0.0]
+
+[[world.object]]
+{}
+)",
+                                       link_speed, object),
+                           "object.toml", test::shipped_scales());
+}
+
+}  // namespace
+
+TEST_CASE(
+    "objects: a pushed object slides v0^2 / (2 mu g) on the ground, as a link does (same friction "
+    "law)") {
+  const double mu = GENERATE(0.2, 0.5);
+  Project p = link_and_object(
+      fmt::format("name = \"cube\"\nshape = \"box\"\nsize = [0.06, 0.06]\nmass = 0.1\n"
+                  "friction = {}\nposition = [1.0, 0.0]\nvelocity = [1.0, 0.0]\n",
+                  mu),
+      0.0);
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  sim.run(1500);
+  std::vector<LinkPose> objects;
+  sim.object_poses(objects);
+  REQUIRE(objects.size() == 1);
+  CHECK(objects[0].x - 1.0 == Approx(1.0 / (2 * mu * 9.81)).epsilon(0.02));
+  CHECK(std::abs(objects[0].y) < 1e-9);
+  CHECK(std::abs(objects[0].theta) < 1e-9);
+}
+
+TEST_CASE("objects: a link pushes an object of equal mass and passes its momentum on") {
+  Project p = link_and_object(
+      "name = \"box\"\nshape = \"box\"\nsize = [0.1, 0.05]\nmass = 0.12\nfriction = 0.2\nposition "
+      "= [0.12, 0.0]\n",
+      1.0);
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  std::vector<BodyContactForce> contacts;
+  int touching = 0, steps = 0;
+  for (; steps < 200; ++steps) {
+    sim.step();
+    sim.body_contacts(contacts);
+    if (!contacts.empty())
+      ++touching;
+    else if (touching > 0)
+      break;
+  }
+  REQUIRE(touching > 0);
+  std::vector<Vec2> v;
+  std::vector<double> w;
+  sim.link_velocities(v, w);
+  std::vector<LinkPose> before, after;
+  sim.object_poses(before);
+  sim.step();
+  sim.object_poses(after);
+  const double object_speed = (after[0].x - before[0].x) / p.sim.time_step;
+  INFO("after " << steps << " steps: pusher " << v[0].x << " m/s, object " << object_speed
+                << " m/s");
+  CHECK(object_speed > 0.45);
+  CHECK(v[0].x < 0.55);
+  CHECK(v[0].x + object_speed <= 1.0);
+  CHECK(v[0].x + object_speed >= 1.0 - 2 * 0.2 * 9.81 * p.sim.time_step * (steps + 1) - 0.01);
+}
+
+TEST_CASE(
+    "objects: a capsule, a dumbbell and a box at rest against each other and a wall stay at rest") {
+  Project p = read_project_text(R"(
+[[link]]
+name = "robot"
+length = 0.1
+width = 0.05
+mass = 0.12
+scale = "iso_0.8"
+
+[initial]
+position = [-1.0, 0.0]
+
+[[world.obstacle]]
+shape = "segment"
+from = [0.0, -1.0]
+to = [0.0, 1.0]
+
+[[world.object]]
+name = "cube"
+shape = "box"
+size = [0.06, 0.06]
+mass = 0.1
+position = [0.03, 0.0]
+
+[[world.object]]
+name = "stick"
+shape = "capsule"
+length = 0.1
+radius = 0.015
+mass = 0.05
+heading_deg = 90
+position = [0.075, 0.0]
+
+[[world.object]]
+name = "dumbbell"
+shape = "compound"
+mass = 0.2
+position = [0.3, 0.0]
+[[world.object.part]]
+shape = "capsule"
+center = [-0.05, 0.0]
+radius = 0.02
+[[world.object.part]]
+shape = "box"
+size = [0.1, 0.01]
+[[world.object.part]]
+shape = "capsule"
+center = [0.05, 0.0]
+radius = 0.02
+)",
+                                "rest.toml", test::shipped_scales());
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  std::vector<LinkPose> start, end;
+  sim.object_poses(start);
+  REQUIRE(start.size() == 3);
+  CHECK(start[2].x == Approx(0.3));  // the object's frame, not its centre of mass
+  sim.run(1000);
+  sim.object_poses(end);
+  for (int k = 0; k < 3; ++k) {
+    INFO("object " << k);
+    CHECK(std::abs(end[k].x - start[k].x) < 1e-6);
+    CHECK(std::abs(end[k].y - start[k].y) < 1e-6);
+    CHECK(std::abs(end[k].theta - start[k].theta) < 1e-6);
+  }
+  CHECK(sim.kinetic_energy() < 1e-10);
+}
+
+TEST_CASE(
+    "objects: the stepper's planar mass matrix matches Simbody's with objects in the system") {
+  Project p = link_and_object(
+      "name = \"l\"\nshape = \"compound\"\nmass = 0.3\nposition = [0.5, 0.2]\n"
+      "heading_deg = 30\n[[world.object.part]]\nshape = \"box\"\nsize = [0.2, 0.02]\n"
+      "[[world.object.part]]\nshape = \"capsule\"\ncenter = [0.1, 0.05]\nangle_deg = 90\n"
+      "length = 0.1\nradius = 0.01\n",
+      0.0);
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  Eigen::MatrixXd simbody, planar;
+  sim.mass_matrices(simbody, planar);
+  REQUIRE(simbody.rows() == 6);
+  CHECK((simbody - planar).norm() < 1e-12 * simbody.norm());
+}
