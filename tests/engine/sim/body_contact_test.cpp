@@ -56,6 +56,22 @@ double leading_x(const Project& p, const LinkPose& pose) {
   return most;
 }
 
+// Steps until a contact has come and gone; returns the steps taken.
+int step_through_contact(Simulator& sim) {
+  std::vector<BodyContactForce> contacts;
+  int touching = 0, steps = 0;
+  for (; steps < 200; ++steps) {
+    sim.step();
+    sim.body_contacts(contacts);
+    if (!contacts.empty())
+      ++touching;
+    else if (touching > 0)
+      break;
+  }
+  REQUIRE(touching > 0);
+  return steps;
+}
+
 }  // namespace
 
 TEST_CASE(
@@ -94,13 +110,13 @@ TEST_CASE(
   CHECK(leading_x(free, pose[0]) > 0.31);
 }
 
-TEST_CASE("body contact: a box pressed to a wall comes to rest with sub-millimetre penetration") {
+TEST_CASE(
+    "body contact: a box driven into a wall comes to rest against it with sub-millimetre "
+    "penetration") {
   Project p = box_at_wall(2.0, 0.0, "box");
   SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   sim.run(3000);
-  std::vector<BodyContactForce> contacts;
-  sim.body_contacts(contacts);
   std::vector<LinkPose> pose;
   sim.link_poses(pose);
   CHECK(sim.kinetic_energy() < 1e-9);
@@ -185,19 +201,8 @@ position = [0.12, 0.0]
   Simulator sim(model);
   std::vector<Vec2> v;
   std::vector<double> w;
-  std::vector<BodyContactForce> contacts;
-  // Step until the contact is over; the ground's friction (0.2 g) takes its
-  // small share over those steps.
-  int touching = 0, steps = 0;
-  for (; steps < 200; ++steps) {
-    sim.step();
-    sim.body_contacts(contacts);
-    if (!contacts.empty())
-      ++touching;
-    else if (touching > 0)
-      break;
-  }
-  REQUIRE(touching > 0);
+  // The ground's friction (0.2 g) takes its small share over the contact's steps.
+  const int steps = step_through_contact(sim);
   sim.link_velocities(v, w);
   const double lost = 0.2 * 9.81 * p.sim.time_step * steps;  // friction, both boxes, upper bound
   INFO("after " << steps << " steps: pusher " << v[0].x << " m/s, object " << v[1].x << " m/s");
@@ -355,17 +360,7 @@ TEST_CASE("objects: a link pushes an object of equal mass and passes its momentu
       1.0);
   SimModel model(p, test::shipped_scales());
   Simulator sim(model);
-  std::vector<BodyContactForce> contacts;
-  int touching = 0, steps = 0;
-  for (; steps < 200; ++steps) {
-    sim.step();
-    sim.body_contacts(contacts);
-    if (!contacts.empty())
-      ++touching;
-    else if (touching > 0)
-      break;
-  }
-  REQUIRE(touching > 0);
+  const int steps = step_through_contact(sim);
   std::vector<Vec2> v;
   std::vector<double> w;
   sim.link_velocities(v, w);
