@@ -16,6 +16,13 @@ using namespace squama;
 
 namespace {
 
+// One 0.1 x 0.05 m, 0.12 kg link (LX-16A scale) as a [[link]] table.
+std::string lx16a_link(const std::string& name, const std::string& scale, bool standalone) {
+  return fmt::format(
+      "[[link]]\nname = \"{}\"\nlength = 0.1\nwidth = 0.05\nmass = 0.12\nscale = \"{}\"\n{}", name,
+      scale, standalone ? "standalone = true\n" : "");
+}
+
 // One 0.1 x 0.05 m, 0.12 kg link (LX-16A scale) moving along +x at `speed`
 // toward an obstacle whose near face is at x = 0.3, its leading corner 3 cm
 // plus three steps' travel away (so the wall is not already within the
@@ -27,14 +34,9 @@ Project box_at_wall(double speed, double heading_deg, const std::string& obstacl
   const std::string wall = obstacle == "segment"
                                ? "shape = \"segment\"\nfrom = [0.3, -1.0]\nto = [0.3, 1.0]\n"
                                : "shape = \"box\"\ncenter = [0.31, 0.0]\nsize = [0.02, 2.0]\n";
-  return read_project_text(fmt::format(R"(
-[[link]]
-name = "box"
-length = 0.1
-width = 0.05
-mass = 0.12
-scale = "iso_0.2"
-
+  return read_project_text(
+      fmt::format(R"(
+{}
 [initial]
 position = [{}, 0.0]
 heading_deg = {}
@@ -43,8 +45,8 @@ velocity = [{}, 0.0]
 [[world.obstacle]]
 {}
 )",
-                                       x0, heading_deg, speed, wall),
-                           "wall.toml", test::shipped_scales());
+                  lx16a_link("box", "iso_0.2", false), x0, heading_deg, speed, wall),
+      "wall.toml", test::shipped_scales());
 }
 
 // The link's corners, world x, farthest first.
@@ -125,22 +127,10 @@ TEST_CASE(
 
 TEST_CASE("body contact: two touching boxes at rest stay at rest") {
   Project p = read_project_text(R"(
-[[link]]
-name = "a"
-length = 0.1
-width = 0.05
-mass = 0.12
-scale = "iso_0.2"
-standalone = true
-
-[[link]]
-name = "b"
-length = 0.1
-width = 0.05
-mass = 0.12
-scale = "iso_0.2"
-standalone = true
-
+)" + lx16a_link("a", "iso_0.2", true) +
+                                    R"(
+)" + lx16a_link("b", "iso_0.2", true) +
+                                    R"(
 [[initial.body]]
 link = "a"
 position = [0.0, 0.0]
@@ -171,22 +161,10 @@ size = [0.02, 0.5]
 
 TEST_CASE("body contact: a moving box pushes one of equal mass and passes its momentum on") {
   Project p = read_project_text(R"(
-[[link]]
-name = "pusher"
-length = 0.1
-width = 0.05
-mass = 0.12
-scale = "iso_0.2"
-standalone = true
-
-[[link]]
-name = "object"
-length = 0.1
-width = 0.05
-mass = 0.12
-scale = "iso_0.2"
-standalone = true
-
+)" + lx16a_link("pusher", "iso_0.2", true) +
+                                    R"(
+)" + lx16a_link("object", "iso_0.2", true) +
+                                    R"(
 [[initial.body]]
 link = "pusher"
 position = [0.0, 0.0]
@@ -243,13 +221,8 @@ TEST_CASE("body contact: contact adds no energy (kinetic plus the penalty spring
 
 TEST_CASE("body contact: a Y robot's legs no longer pass through each other") {
   const std::string text = R"(
-[[link]]
-name = "body"
-length = 0.1
-width = 0.05
-mass = 0.12
-scale = "iso_0.8"
-
+)" + lx16a_link("body", "iso_0.8", false) +
+                           R"(
 [[link]]
 name = "left"
 length = 0.1
@@ -314,20 +287,14 @@ namespace {
 // The pusher link of the momentum test and one [[world.object]] after it.
 Project link_and_object(const std::string& object, double link_speed) {
   return read_project_text(fmt::format(R"(
-[[link]]
-name = "pusher"
-length = 0.1
-width = 0.05
-mass = 0.12
-scale = "iso_0.2"
-
+{}
 [initial]
 velocity = [{}, 0.0]
 
 [[world.object]]
 {}
 )",
-                                       link_speed, object),
+                                       lx16a_link("pusher", "iso_0.2", false), link_speed, object),
                            "object.toml", test::shipped_scales());
 }
 
@@ -380,13 +347,8 @@ TEST_CASE("objects: a link pushes an object of equal mass and passes its momentu
 TEST_CASE(
     "objects: a capsule, a dumbbell and a box at rest against each other and a wall stay at rest") {
   Project p = read_project_text(R"(
-[[link]]
-name = "robot"
-length = 0.1
-width = 0.05
-mass = 0.12
-scale = "iso_0.8"
-
+)" + lx16a_link("robot", "iso_0.8", false) +
+                                    R"(
 [initial]
 position = [-1.0, 0.0]
 
