@@ -46,10 +46,25 @@ void check_diverged(const SimModel& model, const SimTK::State& st) {
   for (size_t i = 0; i < lin.size(); ++i) {
     double speed = norm(lin[i]) + std::abs(ang[i]) * 0.5 * p.links[i].length;
     if (speed > vmax)
-      throw SimulationDiverged(fmt::format(
-          "{}: simulation diverged at t = {:.4f} s: link '{}' reached {:.3g} m/s "
-          "(simulation.max_speed = {} m/s); try a smaller simulation.time_step or softer servo gains",
-          p.source_file, st.getTime(), p.links[i].name, speed, vmax));
+      throw SimulationDiverged(
+          fmt::format("{}: simulation diverged at t = {:.4f} s: link '{}' reached {:.3g} m/s "
+                      "(simulation.max_speed = {} m/s); try a smaller simulation.time_step or "
+                      "softer servo gains",
+                      p.source_file, st.getTime(), p.links[i].name, speed, vmax));
+  }
+  // World objects: their Planar (omega, vx, vy), the farthest part's reach.
+  const SimModelImpl& m = model.impl();
+  for (int k = 0; k < model.object_count(); ++k) {
+    const int body = model.link_count() + k;
+    const int r = m.root_u[body];
+    const double speed =
+        std::hypot(u[r + 1], u[r + 2]) + std::abs(u[r]) * model.collision_world().bound[body];
+    if (speed > vmax)
+      throw SimulationDiverged(
+          fmt::format("{}: simulation diverged at t = {:.4f} s: object '{}' reached {:.3g} m/s "
+                      "(simulation.max_speed = {} m/s); "
+                      "try a smaller simulation.time_step or a heavier object",
+                      p.source_file, st.getTime(), p.world.objects[k].name, speed, vmax));
   }
 }
 

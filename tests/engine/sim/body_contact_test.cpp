@@ -423,3 +423,19 @@ TEST_CASE(
   REQUIRE(simbody.rows() == 6);
   CHECK((simbody - planar).norm() < 1e-12 * simbody.norm());
 }
+
+TEST_CASE(
+    "objects: an object faster than simulation.max_speed stops the run with an error naming it") {
+  Project p = link_and_object(
+      "name = \"bullet\"\nsize = [0.02, 0.02]\nmass = 0.01\nposition = [1.0, 0.0]\n"
+      "velocity = [60.0, 0.0]\n",
+      0.0);
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  try {
+    sim.step();
+    FAIL("expected SimulationDiverged");
+  } catch (const SimulationDiverged& e) {
+    CHECK_THAT(e.what(), Catch::Contains("object 'bullet' reached"));
+  }
+}
