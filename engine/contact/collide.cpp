@@ -53,6 +53,8 @@ bool collide(const ConvexShape& a, const Pose2& xa, const ConvexShape& b, const 
   // radii: the rounding plus the margin, split between the two.
   const float ra = static_cast<float>(a.radius + 0.5 * margin);
   const float rb = static_cast<float>(b.radius + 0.5 * margin);
+  // A in B's frame: the edge routine wants the segment first.
+  const b2Transform xf_inv = b2MulT(xf_b, xf_a);
   b2Manifold m;
   m.pointCount = 0;
   bool flipped = false;
@@ -68,7 +70,6 @@ bool collide(const ConvexShape& a, const Pose2& xa, const ConvexShape& b, const 
       b2CollideEdgeAndPolygon(&m, &edge, xf_a, &pb, xf_b);
     } else {
       // The edge must come first: collide in B's frame with A as the polygon.
-      b2Transform xf_inv = b2MulT(xf_b, xf_a);
       b2CollideEdgeAndPolygon(&m, &edge, xf_a, &pb, xf_inv);
       flipped = true;
     }
@@ -83,7 +84,6 @@ bool collide(const ConvexShape& a, const Pose2& xa, const ConvexShape& b, const 
     wm.Initialize(&m, xf_a, static_cast<float>(a.radius), xf_b, static_cast<float>(b.radius));
   } else {
     // Computed with B (the segment) at the origin and A at xf_inv: map back.
-    b2Transform xf_inv = b2MulT(xf_b, xf_a);
     wm.Initialize(&m, xf_a, static_cast<float>(b.radius), xf_inv, static_cast<float>(a.radius));
     for (int i = 0; i < m.pointCount; ++i) wm.points[i] = b2Mul(xf_b, wm.points[i]);
     wm.normal = -b2Mul(xf_b.q, wm.normal);

@@ -432,10 +432,7 @@ TEST_CASE(
       0.0);
   SimModel model(p, test::shipped_scales());
   Simulator sim(model);
-  try {
-    sim.step();
-    FAIL("expected SimulationDiverged");
-  } catch (const SimulationDiverged& e) {
-    CHECK_THAT(e.what(), Catch::Contains("object 'bullet' reached"));
-  }
+  CHECK_THROWS_AS(sim.step(), SimulationDiverged);
+  sim.reset();
+  CHECK_THROWS_WITH(sim.step(), Catch::Contains("object 'bullet' reached"));
 }
