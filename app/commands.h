@@ -35,5 +35,6 @@ void add_codesign_command(CLI::App& app);
 void add_batch_command(CLI::App& app);
 void add_robustness_command(CLI::App& app);
 void add_grid_command(CLI::App& app);
+void add_maze_command(CLI::App& app);
 
 }  // namespace squama::app

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   squama::app::add_gui_command(app);
   squama::app::add_train_command(app);
   squama::app::add_eval_command(app);
+  squama::app::add_maze_command(app);
   squama::app::add_design_command(app);
   squama::app::add_codesign_command(app);
   squama::app::add_batch_command(app);

@@ -207,7 +207,13 @@ DesignRunResult run_codesign(const Project& p, const DesignEnvFactory& make_env,
       st = make_ppo_state(cfg, observations, actions, design_inputs);
       st.control_steps = train_steps;
     }
-    for (int k = 0; k < iterations; ++k) ppo_iteration(st, slots, cfg, o.workers, scratch, o.group);
+    for (int k = 0; k < iterations; ++k) {
+      ppo_iteration(st, slots, cfg, o.workers, scratch, o.group);
+      // Round 0 carries the warm-up: say how it goes (it can be most of a run).
+      if (round == 0 && o.warmup_iterations > 0 && o.progress && (k + 1) % 5 == 0 && k + 1 < iterations)
+        o.progress(fmt::format("design 1/{}  warm-up: PPO iteration {}/{} on the start design  steps {}", o.designs,
+                               k + 1, iterations, st.control_steps));
+    }
     train_steps = st.control_steps;
     iterations_here += iterations;
     const Evaluation ev = score_design(d);

@@ -56,7 +56,7 @@ struct CodesignOptions {
   bool resume = false;
   ActionScaling action;  // written into the policy files
   nlohmann::json observation_layout = nlohmann::json::array();
-  std::function<void(const std::string&)> progress;  // one line per round
+  std::function<void(const std::string&)> progress;  // one line per round (and every 5 warm-up iterations)
   int stop_after = 0;  // > 0: stop after this many rounds of this call (tests)
   // Several processes (MPI): each steps its block of every rollout's
   // environments (learn/rollout.h); every rank runs the same loop and writes

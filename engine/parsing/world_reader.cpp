@@ -7,6 +7,7 @@
 
 #include "engine/contact/collision_world.h"
 #include "engine/io/did_you_mean.h"
+#include "engine/model/maze_route.h"
 #include "engine/model/rest_pose.h"
 #include "engine/util/angles.h"
 #include "engine/util/user_error.h"
@@ -207,6 +208,11 @@ void read_world(TomlTable& root, Project& p) {
                       starts, exits));
     if (grid.row_count() * grid.column_count() > 1000000)
       g->fail("rows", "has more than 1e6 cells");
+    const std::optional<GridCell> start = find_cell(grid, 'S'), exit = find_cell(grid, 'E');
+    if (start && exit && grid_path(grid, *start, *exit).empty())
+      g->fail("rows", fmt::format("has no path of free cells from 'S' (row {}, column {}) to 'E' "
+                                  "(row {}, column {}); open a wall cell between them",
+                                  start->row, start->column, exit->row, exit->column));
     g->finish();
   }
   t->finish();

@@ -28,6 +28,7 @@ inline constexpr Color obstacle_fill{150, 140, 125, 255};
 inline constexpr Color obstacle_outline{90, 80, 70, 255};
 inline constexpr Color object_fill{225, 185, 70, 255};
 inline constexpr Color object_outline{140, 100, 20, 255};
+inline constexpr Color route{150, 60, 170, 255};
 
 // Distinct line colours for charts with several series.
 Color series(int i);

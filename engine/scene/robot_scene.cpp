@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/model/maze_route.h"
 #include "engine/scene/palette.h"
 #include "engine/scene/ticks.h"
 #include "engine/util/check.h"
@@ -40,6 +41,16 @@ Scene scene_from_poses(const Project& p, const std::vector<LinkPose>& poses,
                          palette::obstacle_outline});
     else
       s.polylines.push_back({{o.from, o.to}, palette::obstacle_outline, 3.0f});
+  }
+  // A maze's route ('S' to 'E' through the waypoints), under the robot.
+  if (const std::optional<MazeRoute> route = project_route(p)) {
+    std::vector<Vec2> line{route->start};
+    line.insert(line.end(), route->waypoints.begin(), route->waypoints.end());
+    s.polylines.push_back({line, palette::route, 1.5f});
+    const double r = 0.06 * route->spacing;
+    for (Vec2 w : route->waypoints) s.circles.push_back({w, r, palette::route, palette::route, 1.0f});
+    s.labels.push_back({route->start, "S", palette::route, Align::center, 15.0f});
+    s.labels.push_back({line.back(), "E", palette::route, Align::center, 15.0f});
   }
   const std::vector<WorldObject>& objects = p.world.objects;
   for (size_t k = 0; k < objects.size(); ++k) {

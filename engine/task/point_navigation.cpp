@@ -28,10 +28,20 @@ Vec2 PointNavigation::head() const {
 }
 
 void PointNavigation::new_target(Rng& rng) {
+  target_start_ = sim_.time();
+  if (!route_.empty()) {
+    if (next_waypoint_++ < route_.size()) target_ = route_[next_waypoint_ - 1];
+    distance_ = leg_distance_ = norm(target_ - head());
+    return;
+  }
   const double phi = 2.0 * M_PI * rng.uniform();
   target_ = head() + target_distance_ * Vec2{std::cos(phi), std::sin(phi)};
-  target_start_ = sim_.time();
-  distance_ = target_distance_;
+  distance_ = leg_distance_ = target_distance_;
+}
+
+void PointNavigation::set_route(std::vector<Vec2> waypoints) {
+  route_ = std::move(waypoints);
+  next_waypoint_ = 0;
 }
 
 bool PointNavigation::set_design(const std::vector<double>& orientation) {
@@ -46,6 +56,7 @@ void PointNavigation::reset(Rng& rng) {
   q_prev_ = q_;
   steps_ = 0;
   metrics_ = NavMetrics{};
+  next_waypoint_ = 0;
   new_target(rng);
 }
 
@@ -85,10 +96,10 @@ StepResult PointNavigation::finish_step(Rng& rng) {
   const double now = norm(target_ - head());
   r.reward = (distance_ - now) / body_length_;
   distance_ = now;
-  if (now < arrival_radius_) {
+  if (now < arrival_radius_ && !route_done()) {
     r.reward += bonus_;
     metrics_.targets_reached += 1;
-    metrics_.completed_distance += target_distance_;
+    metrics_.completed_distance += leg_distance_;
     metrics_.completed_time += sim_.time() - target_start_;
     new_target(rng);
   }

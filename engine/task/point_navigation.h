@@ -47,6 +47,15 @@ class PointNavigation final : public NavigationEnvironment {
   int steps_per_control() const { return sim_.model().steps_per_control(); }
   StepResult finish_step(Rng& rng);
 
+  // Follows `waypoints` (world, m) in order from the next reset instead of
+  // drawing random targets: each arrival moves the target to the next one;
+  // after the last, route_done() holds and the target stays. Empty: random
+  // targets again. The observation, reward and metrics are unchanged.
+  void set_route(std::vector<Vec2> waypoints);
+  bool route_done() const { return !route_.empty() && next_waypoint_ > route_.size(); }
+  // Waypoints reached so far on the route.
+  int waypoints_reached() const { return metrics_.targets_reached; }
+
   Vec2 head() const;
   Vec2 target() const { return target_; }
   const Simulator& simulator() const { return sim_; }
@@ -64,7 +73,9 @@ class PointNavigation final : public NavigationEnvironment {
   double arrival_radius_ = 0.05, bonus_ = 1.0;
   int max_steps_ = 60, steps_ = 0;
   Vec2 target_;
-  double target_start_ = 0.0, distance_ = 0.0;
+  double target_start_ = 0.0, distance_ = 0.0, leg_distance_ = 0.0;
+  std::vector<Vec2> route_;
+  size_t next_waypoint_ = 0;  // route_[next_waypoint_ - 1] is the target
   std::vector<double> q_, q_prev_, refs_;
   mutable std::vector<LinkPose> poses_;
 };
