@@ -13,6 +13,12 @@ const NameTable<Wave>& wave_names() {
   return t;
 }
 
+const NameTable<TargetPattern>& target_pattern_names() {
+  static const NameTable<TargetPattern> t = {{TargetPattern::random, "random"},
+                                             {TargetPattern::line, "line"}};
+  return t;
+}
+
 const NameTable<Objective>& objective_names() {
   static const NameTable<Objective> t = {{Objective::forward_distance, "forward_distance"},
                                          {Objective::turning, "turning"},

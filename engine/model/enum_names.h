@@ -17,6 +17,7 @@ using NameTable = std::vector<std::pair<E, const char*>>;
 
 const NameTable<TaskType>& task_type_names();    // none, open_loop, point_navigation
 const NameTable<Wave>& wave_names();             // square, sine
+const NameTable<TargetPattern>& target_pattern_names();  // random, line
 const NameTable<Objective>& objective_names();   // forward_distance, turning, rotation, displacement
 const NameTable<SimMode>& sim_mode_names();      // planar, contact
 const NameTable<Integrator>& integrator_names();  // implicit_euler, rosenbrock2

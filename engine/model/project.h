@@ -116,6 +116,11 @@ struct GaitWave {
 };
 
 enum class TaskType { none, open_loop, point_navigation };
+// Point navigation's targets: each one body length (target_distance) from
+// wherever the head arrives, in a uniformly random direction; or fixed
+// points along a straight line from the head's start (paper Sec. 8.2, point
+// tracking), target k at (k + 1) target_distance.
+enum class TargetPattern { random, line };
 enum class Objective { forward_distance, turning, rotation, displacement };
 
 struct Task {
@@ -129,6 +134,8 @@ struct Task {
   double arrival_radius = 0.05;  // m
   double episode_seconds = 30.0;
   double arrival_bonus = 1.0;
+  TargetPattern targets = TargetPattern::random;
+  double line_angle = 0.0;  // rad, the line's direction from the initial heading
 
   SQUAMA_DEFAULT_EQUALITY(Task);
 };

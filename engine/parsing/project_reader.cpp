@@ -282,6 +282,13 @@ void read_task(TomlTable& root, Project& p) {
     task.arrival_radius = t->positive_or("arrival_radius", task.arrival_radius);
     task.episode_seconds = t->positive_or("episode_seconds", task.episode_seconds);
     task.arrival_bonus = t->non_negative_or("arrival_bonus", task.arrival_bonus);
+    task.targets = value_of(target_pattern_names(),
+                            t->choice_or("targets", names(target_pattern_names()), "random"),
+                            TargetPattern::random);
+    if (task.targets == TargetPattern::line)
+      task.line_angle = deg_to_rad(t->number_or("line_angle_deg", 0.0));
+    else if (t->has("line_angle_deg"))
+      t->fail("line_angle_deg", "applies to targets = \"line\" only");
   }
   t->finish();
 }

@@ -196,6 +196,8 @@ void write_task(Out& o, const Project& p) {
     o.num("arrival_radius", t.arrival_radius);
     o.num("episode_seconds", t.episode_seconds);
     o.num("arrival_bonus", t.arrival_bonus);
+    o.str("targets", name_of(target_pattern_names(), t.targets));
+    if (t.targets == TargetPattern::line) o.kv("line_angle_deg", deg(t.line_angle));
   }
 }
 

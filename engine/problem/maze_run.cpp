@@ -46,7 +46,16 @@ MazeResult run_maze(const NavigationProblem& problem, const MazeRoute& route,
   MazeResult r;
   r.path_length_m = route.length;
   r.waypoints_total = static_cast<int>(route.waypoints.size());
-  if (observer) observer(nav);
+  // Samples: after the reset, every sample_steps physics steps, and the end.
+  // One due at the end of a control period waits for finish_step, so it
+  // sees that step's arrival.
+  double sampled_at = nav.simulator().time();
+  auto sample = [&] {
+    if (!observer) return;
+    observer(nav);
+    sampled_at = nav.simulator().time();
+  };
+  sample();
 
   const double h = problem.project.sim.time_step;
   const int max_steps =
@@ -67,7 +76,7 @@ MazeResult run_maze(const NavigationProblem& problem, const MazeRoute& route,
     try {
       for (int k = 0; k < nav.steps_per_control(); ++k) {
         nav.advance();
-        if (observer && ++physics_steps % sample_steps == 0) observer(nav);
+        if (++physics_steps % sample_steps == 0 && k + 1 < nav.steps_per_control()) sample();
         nav.simulator().body_contacts(contacts);
         std::fill(pressing.begin(), pressing.end(), 0);
         for (const BodyContactForce& c : contacts) {
@@ -93,10 +102,12 @@ MazeResult run_maze(const NavigationProblem& problem, const MazeRoute& route,
     }
     nav.finish_step(rng);
     ++r.control_steps;
+    if (physics_steps % sample_steps == 0) sample();
     const Vec2 now = nav.head();
     r.travelled_m += norm(now - head);
     head = now;
   }
+  if (nav.simulator().time() > sampled_at) sample();
   r.reached_exit = nav.route_done();
   r.waypoints_reached = nav.waypoints_reached();
   r.time_s = nav.simulator().time();
@@ -104,7 +115,7 @@ MazeResult run_maze(const NavigationProblem& problem, const MazeRoute& route,
 }
 
 MazeTrajectory::MazeTrajectory(const Project& p) {
-  csv = "t,head_x,head_y,target_x,target_y,waypoints_reached";
+  csv = "t,target_x,target_y,waypoints_reached";
   for (const Link& l : p.links) csv += fmt::format(",{0}_x,{0}_y,{0}_theta", l.name);
   for (const Joint& j : p.joints) csv += "," + j.name + "_rad";
   csv += "\n";
@@ -113,8 +124,8 @@ MazeTrajectory::MazeTrajectory(const Project& p) {
 void MazeTrajectory::record(const PointNavigation& env) {
   env.simulator().link_poses(poses_);
   env.simulator().joint_angles(q_);
-  csv += fmt::format("{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{}", env.simulator().time(), poses_[0].x,
-                     poses_[0].y, env.target().x, env.target().y, env.waypoints_reached());
+  csv += fmt::format("{:.4f},{:.6f},{:.6f},{}", env.simulator().time(), env.target().x,
+                     env.target().y, env.waypoints_reached());
   for (const LinkPose& l : poses_) csv += fmt::format(",{:.6f},{:.6f},{:.6f}", l.x, l.y, l.theta);
   for (double v : q_) csv += fmt::format(",{:.6f}", v);
   csv += "\n";

@@ -47,9 +47,9 @@ MazeResult run_maze(const NavigationProblem& problem, const MazeRoute& route,
                     const MazeObserver& observer = nullptr, double sample_period = 0.05);
 
 // trajectory.csv of a maze run, one row per sample:
-//   t, head_x, head_y, target_x, target_y, waypoints_reached,
-//   <link>_x, <link>_y, <link>_theta..., <joint>_rad...
-// (squama render reads the link columns).
+//   t, target_x, target_y, waypoints_reached, <link>_x, <link>_y, <link>_theta...,
+//   <joint>_rad...
+// (the first link is the head; squama render reads the link columns).
 struct MazeTrajectory {
   std::string csv;
   explicit MazeTrajectory(const Project& project);

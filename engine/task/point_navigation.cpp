@@ -19,6 +19,7 @@ PointNavigation::PointNavigation(const SimModel& model, const std::vector<double
   arrival_radius_ = p.task.arrival_radius;
   bonus_ = p.task.arrival_bonus;
   max_steps_ = std::max(1, int(std::lround(p.task.episode_seconds / dt_)));
+  line_ = p.task.targets == TargetPattern::line;
   sim_.reset(orientation_);
 }
 
@@ -31,6 +32,12 @@ void PointNavigation::new_target(Rng& rng) {
   target_start_ = sim_.time();
   if (!route_.empty()) {
     if (next_waypoint_++ < route_.size()) target_ = route_[next_waypoint_ - 1];
+    distance_ = leg_distance_ = norm(target_ - head());
+    return;
+  }
+  if (line_) {
+    const double along = (metrics_.targets_reached + 1) * target_distance_;
+    target_ = line_start_ + along * line_direction_;
     distance_ = leg_distance_ = norm(target_ - head());
     return;
   }
@@ -57,6 +64,12 @@ void PointNavigation::reset(Rng& rng) {
   steps_ = 0;
   metrics_ = NavMetrics{};
   next_waypoint_ = 0;
+  if (line_) {
+    sim_.link_poses(poses_);
+    line_start_ = poses_[0].origin();
+    const double a = poses_[0].theta + sim_.model().project().task.line_angle;
+    line_direction_ = {std::cos(a), std::sin(a)};
+  }
   new_target(rng);
 }
 

@@ -2,6 +2,9 @@
 // target_distance (0: one body length) from the head link's centre in a
 // uniformly random direction, and again from wherever the head is when it
 // arrives (within arrival_radius). The episode lasts episode_seconds.
+// With task.targets = "line" (point tracking, paper Sec. 8.2) target k sits
+// at (k + 1) target_distance from the head's start along the initial
+// heading turned by task.line_angle; the k-th arrival moves it to k + 1.
 //
 // Observation (observation_layout.h, run.py's order):
 //   cos d_i, sin d_i (links) | q_j [rad] | qdot_j [rad/s] | target in the head frame [m] (2)
@@ -74,6 +77,8 @@ class PointNavigation final : public NavigationEnvironment {
   int max_steps_ = 60, steps_ = 0;
   Vec2 target_;
   double target_start_ = 0.0, distance_ = 0.0, leg_distance_ = 0.0;
+  bool line_ = false;  // task.targets = "line"
+  Vec2 line_start_, line_direction_;
   std::vector<Vec2> route_;
   size_t next_waypoint_ = 0;  // route_[next_waypoint_ - 1] is the target
   std::vector<double> q_, q_prev_, refs_;

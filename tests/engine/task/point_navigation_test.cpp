@@ -86,3 +86,43 @@ TEST_CASE(
   CHECK(a.reward == b.reward);
   CHECK(a.actions == b.actions);
 }
+
+TEST_CASE("point navigation: line targets sit at successive body lengths along the start heading") {
+  static ScaleLibrary scales = ScaleLibrary::load(default_scales_dir());
+  NavigationProblem p =
+      load_navigation_problem(test::project_path("three_link_track.toml").string(), "", scales);
+  REQUIRE(p.project.task.targets == TargetPattern::line);
+  {
+    auto env = p.make_env();
+    auto& pn = static_cast<PointNavigation&>(*env);
+    Rng rng(3), other(99);
+    env->reset(rng);
+    const Vec2 start = pn.head();
+    CHECK(pn.target().x == Approx(start.x + 0.3));  // heading 0: straight ahead along +x
+    CHECK(pn.target().y == Approx(start.y).margin(1e-12));
+    env->reset(other);  // the line does not depend on the random stream
+    CHECK(pn.target().x == Approx(start.x + 0.3));
+  }
+  // Targets 1 cm apart, inside the 5 cm arrival radius of a robot that holds
+  // still: each step reaches one and the next appears 1 cm further on, until
+  // one lies outside the radius.
+  p.project.task.target_distance = 0.01;
+  p.project.task.line_angle = M_PI / 2;
+  NavigationProblem q;
+  q.project = p.project;
+  q.scales = scales;
+  q.model = std::make_unique<SimModel>(q.project, q.scales);
+  auto env = q.make_env();
+  auto& pn = static_cast<PointNavigation&>(*env);
+  Rng rng(4);
+  env->reset(rng);
+  const Vec2 start = pn.head();
+  const double zero[2] = {0.0, 0.0};
+  for (int k = 1; k <= 6; ++k) {
+    env->step(zero, rng);
+    const int reached = std::min(k, 4);
+    CHECK(pn.nav_metrics().targets_reached == reached);
+    CHECK(pn.target().x == Approx(start.x).margin(1e-9));  // turned 90 deg: along +y
+    CHECK(pn.target().y == Approx(start.y + 0.01 * (reached + 1)));
+  }
+}
