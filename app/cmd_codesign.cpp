@@ -33,7 +33,7 @@ void add_codesign_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "codesign", "Co-design scale orientations and a warm-started PPO controller (point navigation, paper Alg. 2)");
-  cmd->add_option("project", o->project, "Project TOML file ([task] type = \"point_navigation\")")->required();
+  cmd->add_option("project", o->project, "Project TOML file ([task] type = \"point_navigation\" or \"delivery\")")->required();
   cmd->add_option("--design", o->design, "Start design {\"orientation_deg\": [...]} (default: the project's)");
   std::string method_help = "Co-design method (default: [optimizer] method):";
   for (const CodesignMethodInfo& m : codesign_methods()) method_help += fmt::format("\n  {}: {}", m.name, m.help);
@@ -105,9 +105,13 @@ void add_codesign_command(CLI::App& app) {
     manifest.extra["processes"] = ranks_of(c.group);
     if (!writer) return;
     write_run_manifest(o->out, manifest);
-    fmt::print("start design: eval return {:.3f}, net speed {:.4f} m/s; best (round {}): return {:.3f}, net speed {:.4f} m/s\n",
-                start.score, start.eval["net_speed_m_s"], best.round, r.history.back().best_score,
-                best.eval["net_speed_m_s"]);
+    // The task's headline metrics (net speed for navigation, which names it).
+    auto headline = [](const TaskSummary& s) {
+      const double* net = s.find("net_speed_m_s");
+      return net ? fmt::format("net speed {:.4f} m/s", *net) : metrics_text(s);
+    };
+    fmt::print("start design: eval return {:.3f}, {}; best (round {}): return {:.3f}, {}\n", start.score,
+               headline(start.eval), best.round, r.history.back().best_score, headline(best.eval));
     fmt::print("wrote {}/design_history.csv, best_design.json, policy.json (best design's), final_policy.json, project.toml, run.json{}\n",
                 o->out, r.finished ? ", eval.json" : " (stopped early: --resume continues)");
   });

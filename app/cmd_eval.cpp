@@ -51,7 +51,7 @@ void add_eval_command(CLI::App& app) {
     NavTrajectory traj = nav_trajectory_header(p.project);
     Evaluation e =
         evaluate(*env, rule, opt->episodes, opt->seed, [&](int k, int t, const Environment& en) {
-          traj.record(k, t, static_cast<const PointNavigation&>(en));
+          traj.record(k, t, en);
         });
     nlohmann::json j = task_summary_json(e.summary);
     j["policy"] = opt->policy.empty() ? opt->baseline : opt->policy;

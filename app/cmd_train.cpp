@@ -29,7 +29,7 @@ void add_train_command(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   CLI::App* cmd =
       app.add_subcommand("train", "Train a PPO point-navigation policy on a fixed design");
-  cmd->add_option("project", opt->project, "Project TOML file ([task] type = \"point_navigation\")")
+  cmd->add_option("project", opt->project, "Project TOML file ([task] type = \"point_navigation\" or \"delivery\")")
       ->required();
   cmd->add_option("--design", opt->design,
                   "Design JSON {\"orientation_deg\": [...]} (default: the project's)");

@@ -115,13 +115,36 @@ struct GaitWave {
   SQUAMA_DEFAULT_EQUALITY(GaitWave);
 };
 
-enum class TaskType { none, open_loop, point_navigation };
+enum class TaskType { none, open_loop, point_navigation, delivery };
 // Point navigation's targets: each one body length (target_distance) from
 // wherever the head arrives, in a uniformly random direction; or fixed
 // points along a straight line from the head's start (paper Sec. 8.2, point
 // tracking), target k at (k + 1) target_distance.
 enum class TargetPattern { random, line };
 enum class Objective { forward_distance, turning, rotation, displacement };
+
+// Object delivery (paper Sec. 8.1, Fig. 8): a [[world.object]] starts at a
+// seeded random place in front of the robot and must be pushed into a zone.
+// Places are in the frame of the head link's initial pose (x ahead).
+struct DeliverySettings {
+  int object = 0;                           // index into world.objects
+  double object_distance_min = 0.15;        // m, head centre to object start
+  double object_distance_max = 0.25;        // m
+  double object_angle = M_PI / 6;           // rad, uniform within +- of straight ahead
+  double object_spin = M_PI;                // rad, start heading uniform within +- of its own
+  Vec2 zone{0.8, 0.0};                      // m, the zone's centre
+  double zone_radius = 0.15;                // m, object frame origin within it: delivered
+  double approach_weight = 0.5;  // reward per body length the head closes on the object
+  double delivery_weight = 1.0;  // reward per body length the object closes on the zone
+  double completion_bonus = 5.0;
+
+  SQUAMA_DEFAULT_EQUALITY(DeliverySettings);
+};
+
+// Tasks a closed-loop policy is trained on (train, eval, codesign).
+inline bool is_policy_task(TaskType t) {
+  return t == TaskType::point_navigation || t == TaskType::delivery;
+}
 
 struct Task {
   TaskType type = TaskType::none;
@@ -136,6 +159,8 @@ struct Task {
   double arrival_bonus = 1.0;
   TargetPattern targets = TargetPattern::random;
   double line_angle = 0.0;  // rad, the line's direction from the initial heading
+  // delivery (episode_seconds as above)
+  DeliverySettings delivery;
 
   SQUAMA_DEFAULT_EQUALITY(Task);
 };

@@ -245,6 +245,49 @@ void read_design(TomlTable& root, Project& p) {
   t->finish();
 }
 
+void read_delivery(TomlTable& t, Project& p) {
+  Task& task = p.task;
+  DeliverySettings& d = task.delivery;
+  const std::vector<WorldObject>& objects = p.world.objects;
+  if (objects.empty())
+    t.fail_table("a delivery task needs a [[world.object]] to deliver");
+  std::vector<std::string> names;
+  for (const WorldObject& o : objects) names.push_back(o.name);
+  const std::string name = t.string_or("object", objects[0].name);
+  d.object = -1;
+  for (size_t k = 0; k < objects.size(); ++k)
+    if (objects[k].name == name) d.object = static_cast<int>(k);
+  if (d.object < 0)
+    t.fail("object", fmt::format("no [[world.object]] named '{}'{}; objects: {}", name,
+                                 did_you_mean(name, names), quoted_list(names)));
+  if (t.has("object_distance")) {
+    std::vector<double> r = t.numbers_fixed("object_distance", 2);
+    if (!(r[0] > 0 && r[0] <= r[1] && r[1] <= 100))
+      t.fail("object_distance", fmt::format("needs 0 < min <= max <= 100 m (got [{}, {}])", r[0], r[1]));
+    d.object_distance_min = r[0];
+    d.object_distance_max = r[1];
+  } else {
+    t.allow("object_distance");
+  }
+  d.object_angle = deg_to_rad(t.non_negative_or("object_angle_deg", rad_to_deg(d.object_angle)));
+  if (d.object_angle > M_PI) t.fail("object_angle_deg", "must be at most 180");
+  d.object_spin = deg_to_rad(t.non_negative_or("object_spin_deg", rad_to_deg(d.object_spin)));
+  if (d.object_spin > M_PI) t.fail("object_spin_deg", "must be at most 180");
+  if (t.has("zone")) {
+    std::vector<double> z = t.numbers_fixed("zone", 2);
+    for (double v : z)
+      if (std::abs(v) > 1e4) t.fail("zone", fmt::format("coordinates must be within +-1e4 m (got {})", v));
+    d.zone = {z[0], z[1]};
+  } else {
+    t.allow("zone");
+  }
+  d.zone_radius = t.positive_or("zone_radius", d.zone_radius);
+  d.approach_weight = t.non_negative_or("approach_weight", d.approach_weight);
+  d.delivery_weight = t.non_negative_or("delivery_weight", d.delivery_weight);
+  d.completion_bonus = t.non_negative_or("completion_bonus", d.completion_bonus);
+  task.episode_seconds = t.positive_or("episode_seconds", task.episode_seconds);
+}
+
 void read_task(TomlTable& root, Project& p) {
   auto t = root.subtable("task");
   if (!t) return;
@@ -289,6 +332,8 @@ void read_task(TomlTable& root, Project& p) {
       task.line_angle = deg_to_rad(t->number_or("line_angle_deg", 0.0));
     else if (t->has("line_angle_deg"))
       t->fail("line_angle_deg", "applies to targets = \"line\" only");
+  } else if (task.type == TaskType::delivery) {
+    read_delivery(*t, p);
   }
   t->finish();
 }

@@ -198,6 +198,19 @@ void write_task(Out& o, const Project& p) {
     o.num("arrival_bonus", t.arrival_bonus);
     o.str("targets", name_of(target_pattern_names(), t.targets));
     if (t.targets == TargetPattern::line) o.kv("line_angle_deg", deg(t.line_angle));
+  } else if (t.type == TaskType::delivery) {
+    const DeliverySettings& d = t.delivery;
+    o.str("object", p.world.objects.at(static_cast<size_t>(d.object)).name);
+    o.kv("object_distance",
+         "[" + toml_number(d.object_distance_min) + ", " + toml_number(d.object_distance_max) + "]");
+    o.kv("object_angle_deg", deg(d.object_angle));
+    o.kv("object_spin_deg", deg(d.object_spin));
+    o.kv("zone", "[" + toml_number(d.zone.x) + ", " + toml_number(d.zone.y) + "]");
+    o.num("zone_radius", d.zone_radius);
+    o.num("episode_seconds", t.episode_seconds);
+    o.num("approach_weight", d.approach_weight);
+    o.num("delivery_weight", d.delivery_weight);
+    o.num("completion_bonus", d.completion_bonus);
   }
 }
 

@@ -25,6 +25,7 @@ std::unique_ptr<Environment> NavigationProblem::make_env() const {
 std::unique_ptr<Environment> NavigationProblem::make_env(
     const std::vector<double>& orientation) const {
   auto own = std::make_shared<const SimModel>(project, scales);
+  if (project.task.type == TaskType::delivery) return std::make_unique<Delivery>(*own, orientation, own);
   return std::make_unique<PointNavigation>(*own, orientation, own);
 }
 
@@ -37,9 +38,9 @@ NavigationProblem load_navigation_problem(const std::string& project_file,
                                           const ScaleLibrary& scales) {
   NavigationProblem p;
   p.project = read_project(project_file, scales);
-  if (p.project.task.type != TaskType::point_navigation)
+  if (!is_policy_task(p.project.task.type))
     throw_user_error(project_file, 0, "task.type",
-                     "must be \"point_navigation\" to train or evaluate a policy");
+                     "must be \"point_navigation\" or \"delivery\" to train or evaluate a policy");
   if (p.project.joints.empty())
     throw_user_error(project_file, 0, "joint", "a policy needs at least one joint");
   if (!design_file.empty()) apply_design_file(design_file, p.project);
@@ -50,20 +51,35 @@ NavigationProblem load_navigation_problem(const std::string& project_file,
 
 NavTrajectory nav_trajectory_header(const Project& project) {
   NavTrajectory t;
-  t.csv = "episode,step,t,head_x,head_y,head_theta,target_x,target_y,targets_reached";
+  t.csv = project.task.type == TaskType::delivery
+              ? "episode,step,t,head_x,head_y,head_theta,object_x,object_y,object_theta,zone_x,zone_y,"
+                "delivered"
+              : "episode,step,t,head_x,head_y,head_theta,target_x,target_y,targets_reached";
   for (const Joint& j : project.joints) t.csv += "," + j.name + "_rad";
   t.csv += "\n";
   return t;
 }
 
-void NavTrajectory::record(int episode, int step, const PointNavigation& env) {
+void NavTrajectory::record(int episode, int step, const Environment& env) {
   std::vector<LinkPose> poses;
   std::vector<double> q;
-  env.simulator().link_poses(poses);
-  env.simulator().joint_angles(q);
-  csv += fmt::format("{},{},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}", episode, step,
-                     env.simulator().time(), poses[0].x, poses[0].y, poses[0].theta, env.target().x,
-                     env.target().y, env.nav_metrics().targets_reached);
+  if (const auto* d = dynamic_cast<const Delivery*>(&env)) {
+    std::vector<LinkPose> objects;
+    d->simulator().link_poses(poses);
+    d->simulator().joint_angles(q);
+    d->simulator().object_poses(objects);
+    const LinkPose& o = objects.at(static_cast<size_t>(d->simulator().model().project().task.delivery.object));
+    csv += fmt::format("{},{},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}", episode, step,
+                       d->simulator().time(), poses[0].x, poses[0].y, poses[0].theta, o.x, o.y, o.theta,
+                       d->zone().x, d->zone().y, d->delivered() ? 1 : 0);
+  } else {
+    const auto& n = dynamic_cast<const PointNavigation&>(env);
+    n.simulator().link_poses(poses);
+    n.simulator().joint_angles(q);
+    csv += fmt::format("{},{},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}", episode, step,
+                       n.simulator().time(), poses[0].x, poses[0].y, poses[0].theta, n.target().x,
+                       n.target().y, n.nav_metrics().targets_reached);
+  }
   for (double v : q) csv += fmt::format(",{:.6f}", v);
   csv += "\n";
 }

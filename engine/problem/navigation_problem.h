@@ -15,6 +15,7 @@
 #include "engine/learn/evaluate.h"
 #include "engine/learn/policy_json.h"
 #include "engine/scale/scale_library.h"
+#include "engine/task/delivery.h"
 #include "engine/task/point_navigation.h"
 
 namespace squama {
@@ -32,7 +33,8 @@ struct NavigationProblem {
 };
 
 // Reads the project (and the design file when non-empty). Throws UserError
-// naming the project file when its [task] is not point_navigation.
+// naming the project file when its [task] takes no policy (point_navigation
+// or delivery). make_env() gives a PointNavigation or a Delivery.
 NavigationProblem load_navigation_problem(const std::string& project_file,
                                           const std::string& design_file,
                                           const ScaleLibrary& scales);
@@ -45,9 +47,11 @@ ActionRule navigation_policy_rule(const Policy& policy, const Project& project, 
 // trajectory.csv of an evaluation: one row per control step (step -1: after reset)
 //   episode, step, t, head_x, head_y, head_theta, target_x, target_y, targets_reached,
 //   <joint>_rad...
+// and for delivery, after head_theta:
+//   object_x, object_y, object_theta, zone_x, zone_y, delivered
 struct NavTrajectory {
   std::string csv;
-  void record(int episode, int step, const PointNavigation& env);
+  void record(int episode, int step, const Environment& env);  // PointNavigation or Delivery
 };
 NavTrajectory nav_trajectory_header(const Project& project);
 

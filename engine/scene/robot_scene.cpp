@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/model/maze_route.h"
+#include "engine/model/rest_pose.h"
 #include "engine/scene/palette.h"
 #include "engine/scene/ticks.h"
 #include "engine/util/check.h"
@@ -51,6 +52,12 @@ Scene scene_from_poses(const Project& p, const std::vector<LinkPose>& poses,
     for (Vec2 w : route->waypoints) s.circles.push_back({w, r, palette::route, palette::route, 1.0f});
     s.labels.push_back({route->start, "S", palette::route, Align::center, 15.0f});
     s.labels.push_back({line.back(), "E", palette::route, Align::center, 15.0f});
+  }
+  // A delivery task's zone, placed from the head's initial pose.
+  if (p.task.type == TaskType::delivery && !p.links.empty()) {
+    const Vec2 zone = rest_poses(p)[0].to_world(p.task.delivery.zone);
+    s.circles.push_back({zone, p.task.delivery.zone_radius, {0, 0, 0, 0}, palette::target, 2.0f});
+    s.labels.push_back({zone, "zone", palette::target, Align::center, 13.0f});
   }
   const std::vector<WorldObject>& objects = p.world.objects;
   for (size_t k = 0; k < objects.size(); ++k) {

@@ -8,6 +8,7 @@
 #include "engine/sim/force_elements.h"
 #include "engine/sim/sim_model.h"
 #include "engine/sim/sim_model_impl.h"
+#include "engine/util/check.h"
 #include "engine/util/user_error.h"
 
 namespace squama {
@@ -104,6 +105,15 @@ void set_initial_state(const SimModel& model, const std::vector<double>& orienta
     servo[model.joint_count() + j] = 0.0;
   }
   s.steps = 0;
+}
+
+void place_object(const SimModel& model, int k, Vec2 position, double heading, SimState& s) {
+  SQUAMA_ASSERT(k >= 0 && k < model.object_count(), "an object index");
+  const SimModelImpl& m = model.impl();
+  const SimTK::MobilizedBody& b = m.matter.getMobilizedBody(m.link_body[model.link_count() + k]);
+  const Vec2 c = position + rotate(model.object_mass_properties(k).com, heading);
+  b.setQToFitTransform(s.state, SimTK::Transform(SimTK::Rotation(heading, SimTK::ZAxis), SimTK::Vec3(c.x, c.y, 0)));
+  b.setUToFitVelocity(s.state, SimTK::SpatialVec(SimTK::Vec3(0, 0, 0), SimTK::Vec3(0, 0, 0)));
 }
 
 }  // namespace squama

@@ -18,4 +18,8 @@ void allocate_workspace(const SimModel& model, SimState& s);
 // survives. Throws UserError for a wrong count or a non-finite orientation.
 void set_initial_state(const SimModel& model, const std::vector<double>& orientation, SimState& s);
 
+// Puts [[world.object]] k's frame at `position` [m] with `heading` [rad], at
+// rest (after set_initial_state, before the first step).
+void place_object(const SimModel& model, int k, Vec2 position, double heading, SimState& s);
+
 }  // namespace squama

@@ -29,6 +29,10 @@ const std::vector<double>& Simulator::targets() const { return s_->targets; }
 
 void Simulator::reset(const std::vector<double>& orientation) { set_initial_state(*model_, orientation, *s_); }
 
+void Simulator::place_object(int k, Vec2 position, double heading) {
+  squama::place_object(*model_, k, position, heading, *s_);
+}
+
 void Simulator::set_targets(const std::vector<double>& targets) {
   SQUAMA_ASSERT(targets.size() == s_->targets.size(), "one target per joint");
   for (size_t j = 0; j < targets.size(); ++j) {

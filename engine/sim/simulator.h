@@ -37,6 +37,9 @@ class Simulator {
   void reset() { reset(std::vector<double>(orientation())); }
   // The design of the current run [rad], one per link.
   const std::vector<double>& orientation() const;
+  // Puts [[world.object]] k's frame at `position` [m] with `heading` [rad],
+  // at rest: after reset(), before the first step (a seeded start).
+  void place_object(int k, Vec2 position, double heading);
   // Servo targets [rad] per joint, clamped to the joint limits.
   void set_targets(const std::vector<double>& targets);
 

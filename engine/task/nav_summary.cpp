@@ -30,6 +30,9 @@ TaskSummary summarize_navigation(const std::vector<EpisodeMetrics>& episodes, co
 }
 
 std::string nav_summary_line(const TaskSummary& s) {
+  // Another task's summary (delivery): every metric by name.
+  if (!s.find("targets_reached") || !s.find("speed_m_s"))
+    return fmt::format("{} episodes: {}", s.episodes, summary_text(s, static_cast<int>(s.metrics.size())));
   return fmt::format(
       "success rate {:.3f}, {:.0f} targets in {} episodes, speed {:.4f} m/s ({:.4f} body lengths/s), net speed "
       "{:.4f} m/s{}",

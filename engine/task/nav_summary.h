@@ -33,7 +33,8 @@ TaskSummary summarize_navigation(const std::vector<EpisodeMetrics>& episodes, co
                                  double body_length);
 
 // "success rate 0.903, 14 targets in 16 episodes, speed 0.1040 m/s (0.3467
-// body lengths/s), net speed 0.0870 m/s": a navigation summary for people.
+// body lengths/s), net speed 0.0870 m/s": a navigation summary for people
+// (another task's summary: its metrics by name).
 std::string nav_summary_line(const TaskSummary& s);
 
 }  // namespace squama

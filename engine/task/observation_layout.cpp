@@ -13,6 +13,11 @@ json observation_layout(const Project& p) {
                              {{"name", "joint_rate_rad_s"}, {"size", joints}}});
   if (p.task.type == TaskType::point_navigation)
     layout.push_back({{"name", "target_in_head_frame_m"}, {"size", 2}});
+  if (p.task.type == TaskType::delivery) {
+    layout.push_back({{"name", "object_in_head_frame_m"}, {"size", 2}});
+    layout.push_back({{"name", "object_heading_in_head_frame_cos_sin"}, {"size", 2}});
+    layout.push_back({{"name", "zone_in_head_frame_m"}, {"size", 2}});
+  }
   return layout;
 }
 

@@ -1,7 +1,9 @@
 // The policy's observation, block by block, as PointNavigation::observe
 // writes it and run.py rebuilds it from the bundle's manifest:
 //   cos d_i, sin d_i (links) | q_j [rad] | qdot_j [rad/s] | target in the head frame [m] (2)
-// The target block exists for point navigation only.
+// The target block exists for point navigation only; delivery has, instead,
+//   object in the head frame [m] (2) | object heading in the head frame: cos, sin (2) |
+//   zone in the head frame [m] (2)
 #pragma once
 
 #include <nlohmann/json.hpp>

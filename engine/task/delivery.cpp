@@ -1,0 +1,185 @@
+#include "engine/task/delivery.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/util/check.h"
+#include "engine/util/user_error.h"
+
+namespace squama {
+
+namespace {
+// Sums of an episode's metrics.
+enum Sum { kDelivered, kTime, kFinalDistance, kStartDistance, kSums };
+}  // namespace
+
+Delivery::Delivery(const SimModel& model, const std::vector<double>& orientation,
+                   std::shared_ptr<const SimModel> owned)
+    : owned_(std::move(owned)), sim_(model), world_(build_collision_world(model.project())),
+      orientation_(orientation) {
+  const Project& p = model.project();
+  links_ = model.link_count();
+  joints_ = model.joint_count();
+  object_ = p.task.delivery.object;
+  SQUAMA_ASSERT(object_ >= 0 && object_ < model.object_count(), "the delivered object exists");
+  dt_ = model.steps_per_control() * p.sim.time_step;
+  body_length_ = p.body_length();
+  max_steps_ = std::max(1, int(std::lround(p.task.episode_seconds / dt_)));
+  sim_.reset(orientation_);
+}
+
+bool Delivery::set_design(const std::vector<double>& orientation) {
+  SQUAMA_ASSERT(orientation.size() == orientation_.size(), "one orientation per link");
+  orientation_ = orientation;
+  return true;
+}
+
+Vec2 Delivery::head() const {
+  sim_.link_poses(poses_);
+  return poses_[0].origin();
+}
+
+Vec2 Delivery::object_position() const {
+  sim_.object_poses(objects_);
+  return objects_[static_cast<size_t>(object_)].origin();
+}
+
+bool Delivery::object_clear() const {
+  const SimModel& m = sim_.model();
+  sim_.link_poses(poses_);
+  sim_.object_poses(objects_);
+  std::vector<Pose2> pose;
+  for (const LinkPose& l : poses_) pose.push_back(pose2(l.origin(), l.theta));
+  for (int k = 0; k < m.object_count(); ++k) {
+    const LinkPose& o = objects_[static_cast<size_t>(k)];
+    pose.push_back(pose2(o.origin() + rotate(m.object_mass_properties(k).com, o.theta), o.theta));
+  }
+  std::vector<BodyContact> found;
+  find_contacts(world_, pose, std::vector<double>(pose.size(), 0.002), found);
+  const int body = links_ + object_;
+  for (const BodyContact& c : found)
+    if ((c.a == body || c.b == body) && c.separation < 0.002) return false;
+  return true;
+}
+
+void Delivery::reset(Rng& rng) {
+  const Project& p = sim_.model().project();
+  const DeliverySettings& d = p.task.delivery;
+  const WorldObject& o = p.world.objects[static_cast<size_t>(object_)];
+  sim_.reset(orientation_);
+  sim_.link_poses(poses_);
+  const LinkPose start = poses_[0];
+  zone_ = start.to_world(d.zone);
+  // Draw until the object touches nothing (every draw from rng: a pure
+  // function of the seed).
+  for (int attempt = 0;; ++attempt) {
+    const double r = d.object_distance_min + (d.object_distance_max - d.object_distance_min) * rng.uniform();
+    const double a = d.object_angle * (2.0 * rng.uniform() - 1.0);
+    const double spin = d.object_spin * (2.0 * rng.uniform() - 1.0);
+    sim_.place_object(object_, start.to_world(r * Vec2{std::cos(a), std::sin(a)}),
+                      start.theta + o.heading + spin);
+    if (object_clear()) break;
+    if (attempt == 100)
+      throw UserError(fmt::format(
+          "{}: task.object_distance: 100 start places of object '{}' all touch the robot or a "
+          "wall; move the range further out",
+          p.source_file, o.name));
+  }
+  sim_.joint_angles(q_);
+  q_prev_ = q_;
+  steps_ = 0;
+  delivered_ = diverged_ = false;
+  delivered_at_ = 0.0;
+  const Vec2 obj = object_position();
+  to_object_ = norm(obj - head());
+  to_zone_ = start_distance_ = norm(obj - zone_);
+}
+
+void Delivery::observe(double* obs) const {
+  int k = 0;
+  for (double d : orientation_) obs[k++] = std::cos(d);
+  for (double d : orientation_) obs[k++] = std::sin(d);
+  for (int j = 0; j < joints_; ++j) obs[k++] = q_[j];
+  for (int j = 0; j < joints_; ++j) obs[k++] = (q_[j] - q_prev_[j]) / dt_;
+  sim_.link_poses(poses_);
+  sim_.object_poses(objects_);
+  const LinkPose& h = poses_[0];
+  const LinkPose& o = objects_[static_cast<size_t>(object_)];
+  const Vec2 obj = rotate(o.origin() - h.origin(), -h.theta);
+  const Vec2 zone = rotate(zone_ - h.origin(), -h.theta);
+  obs[k++] = obj.x;
+  obs[k++] = obj.y;
+  obs[k++] = std::cos(o.theta - h.theta);
+  obs[k++] = std::sin(o.theta - h.theta);
+  obs[k++] = zone.x;
+  obs[k++] = zone.y;
+}
+
+StepResult Delivery::step(const double* action, Rng& /*rng*/) {
+  const Project& p = sim_.model().project();
+  const DeliverySettings& d = p.task.delivery;
+  refs_.resize(joints_);
+  for (int j = 0; j < joints_; ++j) {
+    const Joint& jt = p.joints[j];
+    const double a = std::clamp(action[j], -1.0, 1.0);
+    refs_[j] = 0.5 * (jt.lower + jt.upper) + 0.5 * (jt.upper - jt.lower) * a;
+  }
+  sim_.set_targets(refs_);
+  StepResult r;
+  try {
+    sim_.run(sim_.model().steps_per_control());
+  } catch (const SimulationDiverged&) {
+    diverged_ = true;
+    r.terminated = true;
+    return r;
+  }
+  ++steps_;
+  q_prev_.swap(q_);
+  sim_.joint_angles(q_);
+  const Vec2 obj = object_position();
+  const double to_object = norm(obj - head()), to_zone = norm(obj - zone_);
+  r.reward = (d.approach_weight * (to_object_ - to_object) + d.delivery_weight * (to_zone_ - to_zone)) /
+             body_length_;
+  to_object_ = to_object;
+  to_zone_ = to_zone;
+  if (to_zone < d.zone_radius) {
+    r.reward += d.completion_bonus;
+    delivered_ = true;
+    delivered_at_ = sim_.time();
+    r.terminated = true;
+    return r;
+  }
+  r.truncated = steps_ >= max_steps_;
+  return r;
+}
+
+EpisodeMetrics Delivery::metrics() const {
+  EpisodeMetrics m;
+  m.sums.assign(kSums, 0.0);
+  m.sums[kDelivered] = delivered_ ? 1.0 : 0.0;
+  m.sums[kTime] = delivered_ ? delivered_at_ : sim_.model().project().task.episode_seconds;
+  m.sums[kFinalDistance] = to_zone_;
+  m.sums[kStartDistance] = start_distance_;
+  m.seconds = sim_.time();
+  m.diverged = diverged_;
+  return m;
+}
+
+TaskSummary Delivery::summarize(const std::vector<EpisodeMetrics>& episodes,
+                                const std::vector<double>& returns) const {
+  TaskSummary s = summary_base(episodes, returns);
+  const double n = std::max<double>(1.0, static_cast<double>(episodes.size()));
+  double sums[kSums] = {};
+  for (const EpisodeMetrics& e : episodes)
+    for (int k = 0; k < kSums && k < static_cast<int>(e.sums.size()); ++k) sums[k] += e.sums[k];
+  s.metrics = {{"success_rate", sums[kDelivered] / n},
+               {"time_to_deliver_s", sums[kTime] / n},
+               {"final_distance_m", sums[kFinalDistance] / n},
+               {"delivered", sums[kDelivered]},
+               {"start_distance_m", sums[kStartDistance] / n}};
+  return s;
+}
+
+}  // namespace squama
