@@ -36,14 +36,22 @@ nlohmann::json NavigationProblem::observation_layout() const {
 NavigationProblem load_navigation_problem(const std::string& project_file,
                                           const std::string& design_file,
                                           const ScaleLibrary& scales) {
-  NavigationProblem p;
-  p.project = read_project(project_file, scales);
-  if (!is_policy_task(p.project.task.type))
+  Project project = read_project(project_file, scales);
+  if (!is_policy_task(project.task.type))
     throw_user_error(project_file, 0, "task.type",
                      "must be \"point_navigation\" or \"delivery\" to train or evaluate a policy");
-  if (p.project.joints.empty())
-    throw_user_error(project_file, 0, "joint", "a policy needs at least one joint");
-  if (!design_file.empty()) apply_design_file(design_file, p.project);
+  if (!design_file.empty()) apply_design_file(design_file, project);
+  return navigation_problem(std::move(project), scales);
+}
+
+NavigationProblem navigation_problem(Project project, const ScaleLibrary& scales) {
+  if (!is_policy_task(project.task.type))
+    throw_user_error(project.source_file, 0, "task.type",
+                     "must be \"point_navigation\" or \"delivery\" to train or evaluate a policy");
+  if (project.joints.empty())
+    throw_user_error(project.source_file, 0, "joint", "a policy needs at least one joint");
+  NavigationProblem p;
+  p.project = std::move(project);
   p.scales = scales;
   p.model = std::make_unique<SimModel>(p.project, scales);
   return p;

@@ -39,6 +39,10 @@ NavigationProblem load_navigation_problem(const std::string& project_file,
                                           const std::string& design_file,
                                           const ScaleLibrary& scales);
 
+// The same from a project in memory (its design as given): for callers that
+// edit a loaded project. Throws UserError as above.
+NavigationProblem navigation_problem(Project project, const ScaleLibrary& scales);
+
 // The deterministic action rule of `policy` on `project`'s point-navigation
 // task. Throws UserError naming `file` when the policy's observation or
 // action count does not fit the project (another robot's policy).

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/task/robot_io.h"
 #include "engine/util/check.h"
 #include "engine/util/user_error.h"
 
@@ -98,11 +99,7 @@ void Delivery::reset(Rng& rng) {
 }
 
 void Delivery::observe(double* obs) const {
-  int k = 0;
-  for (double d : orientation_) obs[k++] = std::cos(d);
-  for (double d : orientation_) obs[k++] = std::sin(d);
-  for (int j = 0; j < joints_; ++j) obs[k++] = q_[j];
-  for (int j = 0; j < joints_; ++j) obs[k++] = (q_[j] - q_prev_[j]) / dt_;
+  int k = write_robot_observation(orientation_, q_, q_prev_, dt_, obs);
   sim_.link_poses(poses_);
   sim_.object_poses(objects_);
   const LinkPose& h = poses_[0];
@@ -120,12 +117,7 @@ void Delivery::observe(double* obs) const {
 StepResult Delivery::step(const double* action, Rng& /*rng*/) {
   const Project& p = sim_.model().project();
   const DeliverySettings& d = p.task.delivery;
-  refs_.resize(joints_);
-  for (int j = 0; j < joints_; ++j) {
-    const Joint& jt = p.joints[j];
-    const double a = std::clamp(action[j], -1.0, 1.0);
-    refs_[j] = 0.5 * (jt.lower + jt.upper) + 0.5 * (jt.upper - jt.lower) * a;
-  }
+  joint_references(p, action, refs_);
   sim_.set_targets(refs_);
   StepResult r;
   try {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/task/robot_io.h"
 #include "engine/util/check.h"
 
 namespace squama {
@@ -74,11 +75,7 @@ void PointNavigation::reset(Rng& rng) {
 }
 
 void PointNavigation::observe(double* obs) const {
-  int k = 0;
-  for (double d : orientation_) obs[k++] = std::cos(d);
-  for (double d : orientation_) obs[k++] = std::sin(d);
-  for (int j = 0; j < joints_; ++j) obs[k++] = q_[j];
-  for (int j = 0; j < joints_; ++j) obs[k++] = (q_[j] - q_prev_[j]) / dt_;
+  int k = write_robot_observation(orientation_, q_, q_prev_, dt_, obs);
   sim_.link_poses(poses_);
   const double c = std::cos(poses_[0].theta), s = std::sin(poses_[0].theta);
   const Vec2 d = target_ - poses_[0].origin();
@@ -87,13 +84,7 @@ void PointNavigation::observe(double* obs) const {
 }
 
 void PointNavigation::action_to_targets(const double* action, std::vector<double>& targets) const {
-  const Project& p = sim_.model().project();
-  targets.resize(joints_);
-  for (int j = 0; j < joints_; ++j) {
-    const Joint& jt = p.joints[j];
-    const double a = std::clamp(action[j], -1.0, 1.0);
-    targets[j] = 0.5 * (jt.lower + jt.upper) + 0.5 * (jt.upper - jt.lower) * a;
-  }
+  joint_references(sim_.model().project(), action, targets);
 }
 
 void PointNavigation::begin_step(const double* action) {

@@ -27,12 +27,14 @@ TEST_CASE("enum names: every table maps each value to one spelling and back") {
   check_bijective(wave_names());
   check_bijective(objective_names());
   check_bijective(sim_mode_names());
+  check_bijective(target_pattern_names());
 }
 
 TEST_CASE("enum names: the file spellings are the documented ones, in order") {
   CHECK(names(task_type_names()) ==
-        std::vector<std::string>{"none", "open_loop", "point_navigation"});
+        std::vector<std::string>{"none", "open_loop", "point_navigation", "delivery"});
   CHECK(names(wave_names()) == std::vector<std::string>{"square", "sine"});
+  CHECK(names(target_pattern_names()) == std::vector<std::string>{"random", "line"});
   CHECK(names(objective_names()) ==
         std::vector<std::string>{"forward_distance", "turning", "rotation", "displacement"});
   CHECK(names(sim_mode_names()) == std::vector<std::string>{"planar", "contact"});

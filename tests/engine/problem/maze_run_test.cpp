@@ -17,13 +17,7 @@ NavigationProblem maze(const std::string& design = "") {
   return load_navigation_problem(test::project_path("robot_i_maze.toml").string(), design, scales());
 }
 
-NavigationProblem with(Project p) {
-  NavigationProblem q;
-  q.project = std::move(p);
-  q.scales = scales();
-  q.model = std::make_unique<SimModel>(q.project, q.scales);
-  return q;
-}
+NavigationProblem with(Project p) { return navigation_problem(std::move(p), scales()); }
 
 }  // namespace
 

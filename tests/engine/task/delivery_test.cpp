@@ -21,13 +21,7 @@ NavigationProblem push(const std::string& shape) {
                                  scales());
 }
 
-NavigationProblem with(Project p) {
-  NavigationProblem q;
-  q.project = std::move(p);
-  q.scales = scales();
-  q.model = std::make_unique<SimModel>(q.project, q.scales);
-  return q;
-}
+NavigationProblem with(Project p) { return navigation_problem(std::move(p), scales()); }
 
 }  // namespace
 

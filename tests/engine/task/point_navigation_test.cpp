@@ -108,10 +108,7 @@ TEST_CASE("point navigation: line targets sit at successive body lengths along t
   // one lies outside the radius.
   p.project.task.target_distance = 0.01;
   p.project.task.line_angle = M_PI / 2;
-  NavigationProblem q;
-  q.project = p.project;
-  q.scales = scales;
-  q.model = std::make_unique<SimModel>(q.project, q.scales);
+  NavigationProblem q = navigation_problem(p.project, scales);
   auto env = q.make_env();
   auto& pn = static_cast<PointNavigation&>(*env);
   Rng rng(4);
