@@ -236,6 +236,19 @@ void read_design(TomlTable& root, Project& p) {
       p.design.orientation[i] = wrap_two_pi(deg_to_rad((*o)[i]));
     }
   }
+  // The exact radians a run evaluated, when degrees cannot carry them bit for
+  // bit (the writer adds them then); they must be the degrees' design.
+  if (auto r = t->numbers_opt("orientation_rad")) {
+    if (!t->has("orientation_deg")) t->fail("orientation_rad", "goes with orientation_deg, which is missing");
+    if (r->size() != n)
+      t->fail("orientation_rad", fmt::format("has {} values but the robot has {} links", r->size(), n));
+    for (size_t i = 0; i < n; ++i) {
+      if (!(std::abs(wrap_pi((*r)[i] - p.design.orientation[i])) <= deg_to_rad(1e-6)))
+        t->fail("orientation_rad", fmt::format("value {} ({} rad) is not orientation_deg's {} deg", i,
+                                               (*r)[i], rad_to_deg(p.design.orientation[i])));
+      p.design.orientation[i] = wrap_two_pi((*r)[i]);
+    }
+  }
   for (const std::string& name : t->strings_or("frozen", {})) {
     int i = p.link_index(name);
     if (i < 0)

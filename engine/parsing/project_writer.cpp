@@ -163,12 +163,21 @@ void write_settings(Out& o, const Project& p) {
   }
 
   o.section("[design]");
-  std::vector<std::string> orientation, frozen;
-  for (double d : p.design.orientation)
-    orientation.push_back(toml_number(exact_degrees(d, to_wrapped_rad)));
-  std::string list = "[";
-  for (size_t i = 0; i < orientation.size(); ++i) list += (i ? ", " : "") + orientation[i];
-  o.kv("orientation_deg", list + "]");
+  std::vector<std::string> orientation, radians, frozen;
+  bool exact = true;  // some radians have no degrees that convert back to them
+  for (double d : p.design.orientation) {
+    const double deg = exact_degrees(d, to_wrapped_rad);
+    exact = exact && to_wrapped_rad(deg) == d;
+    orientation.push_back(toml_number(deg));
+    radians.push_back(toml_number(d));
+  }
+  auto list = [](const std::vector<std::string>& v) {
+    std::string out = "[";
+    for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
+    return out + "]";
+  };
+  o.kv("orientation_deg", list(orientation));
+  if (!exact) o.kv("orientation_rad", list(radians));
   for (size_t i = 0; i < p.design.frozen.size() && i < p.links.size(); ++i)
     if (p.design.frozen[i]) frozen.push_back(p.links[i].name);
   o.kv("frozen", toml_strings(frozen));

@@ -83,3 +83,25 @@ TEST_CASE("project_writer: write_project creates a file that squama check accept
   Project back = read_project((dir / "out" / "boxes.toml").string(), test::shipped_scales());
   CHECK(content(back) == content(p));
 }
+
+// A co-design's radians need not be any double's degrees converted: then the
+// saved project carries them as orientation_rad, so a run folder's
+// project.toml reproduces the run's design bit for bit.
+TEST_CASE("project_writer: a design no degrees can carry exactly is saved with its radians") {
+  Project p = read_project(test::project_path("three_link_track.toml").string(), test::shipped_scales());
+  p.design.orientation = {0.12727594828920147, 6.084641484559724, 0.6811380089156127};
+  const std::string text = project_to_toml(p);
+  CHECK(text.find("orientation_rad") != std::string::npos);
+  CHECK(round_trip(p).design.orientation == p.design.orientation);
+  p.design.orientation = {deg_to_rad(7.5), deg_to_rad(348.0), deg_to_rad(39.0)};
+  CHECK(project_to_toml(p).find("orientation_rad") == std::string::npos);  // degrees suffice
+  CHECK(round_trip(p).design.orientation == p.design.orientation);
+  // Radians that are not the degrees' design are an error naming the field.
+  std::string bad = text;
+  const size_t at = bad.find("orientation_rad = [");
+  REQUIRE(at != std::string::npos);
+  bad.replace(at, std::string("orientation_rad = [").size(), "orientation_rad = [1.0, ");
+  bad.replace(bad.find("]", at), 0, "");
+  const std::string message = test::error_of([&] { read_project_text(bad, "saved.toml", test::shipped_scales()); });
+  CHECK_THAT(message, Catch::Contains("design.orientation_rad"));
+}
