@@ -59,4 +59,6 @@ std::vector<NamedMesh> assembly_meshes(const AssemblyInput& in) {
   return out;
 }
 
+bool is_bought_part(const std::string& assembly_name) { return assembly_name.rfind("servo_", 0) == 0; }
+
 }  // namespace squama::fab

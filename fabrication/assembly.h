@@ -4,6 +4,7 @@
 // rest angles). Meshes come out in millimetres with placements baked in.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "engine/model/project.h"
@@ -28,6 +29,9 @@ struct AssemblyInput {
   const TriMesh* servo = nullptr;                       // metres
 };
 
+// Parts named <link>_chassis, <link>_scale_<k> (printed) and servo_<joint>
+// (bought; drawn, not printed).
 std::vector<NamedMesh> assembly_meshes(const AssemblyInput& in);
+bool is_bought_part(const std::string& assembly_name);
 
 }  // namespace squama::fab

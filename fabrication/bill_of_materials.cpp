@@ -31,6 +31,13 @@ std::string bom_json(const BillOfMaterials& bom) {
   for (const BomServo& s : bom.servos)
     j["servos"].push_back({{"joint", s.joint}, {"servo_id", s.servo_id}, {"parent", s.parent},
                            {"child", s.child}, {"model", "LX-16A"}});
+  j["plates"] = nlohmann::json::array();
+  for (const BomPlate& p : bom.plates) {
+    nlohmann::json parts = nlohmann::json::array();
+    for (const auto& [name, n] : p.parts) parts.push_back({{"part", name}, {"count", n}});
+    j["plates"].push_back({{"file", p.file}, {"parts", parts}});
+  }
+  j["bed_mm"] = {bom.bed_x_mm, bom.bed_y_mm};
   const double v = bom.printed_volume_mm3();
   j["filament"] = {{"volume_mm3", v}, {"volume_cm3", v / 1000.0}, {"infill", "solid (100 %)"}};
   return j.dump(2) + "\n";
@@ -52,6 +59,16 @@ std::string bom_markdown(const BillOfMaterials& bom) {
   s += "\n## Servos (LX-16A)\n\n| joint | servo id | parent | child |\n| --- | ---: | --- | --- |\n";
   for (const BomServo& sv : bom.servos)
     s += fmt::format("| {} | {} | {} | {} |\n", sv.joint, sv.servo_id, sv.parent, sv.child);
+  if (!bom.plates.empty()) {
+    s += fmt::format("\n## Print plates ({:.0f} x {:.0f} mm bed)\n\n| file | parts |\n| --- | --- |\n",
+                     bom.bed_x_mm, bom.bed_y_mm);
+    for (const BomPlate& p : bom.plates) {
+      std::string list;
+      for (const auto& [name, n] : p.parts)
+        list += (list.empty() ? "" : ", ") + (n > 1 ? fmt::format("{} x {}", name, n) : name);
+      s += fmt::format("| {} | {} |\n", p.file, list);
+    }
+  }
   const double v = bom.printed_volume_mm3();
   s += fmt::format("\nEstimated filament: {:.0f} mm³ = {:.2f} cm³ (solid infill; slicer settings "
                    "will lower it).\n",

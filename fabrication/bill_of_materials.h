@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace squama::fab {
@@ -34,9 +35,16 @@ struct BomServo {
   int servo_id = 0;
 };
 
+struct BomPlate {
+  std::string file;                                // plates/plate_<k>.3mf
+  std::vector<std::pair<std::string, int>> parts;  // part name, copies on this plate
+};
+
 struct BillOfMaterials {
   std::string project;
   std::vector<BomPart> parts;
+  std::vector<BomPlate> plates;
+  double bed_x_mm = 0.0, bed_y_mm = 0.0;
   std::vector<BomLink> links;
   std::vector<BomServo> servos;
   double printed_volume_mm3() const;  // sum over printed parts of count * volume

@@ -15,6 +15,9 @@ struct ChassisParams {
   double mount_inset = 6e-3;         // a mount's centre stays this far inside the plate edge
   double mount_keepout = 7e-3;       // no slot comes closer than this to a mount centre
   int hole_segments = 24;            // facets of a round hole
+  double bed_x = 0.22;               // print bed the plates are arranged on (plates/*.3mf)
+  double bed_y = 0.22;
+  double bed_gap = 5e-3;             // between parts on a plate, and from the bed's edge
 };
 
 }  // namespace squama::fab

@@ -20,7 +20,10 @@
 #include "fabrication/keyed_outline.h"
 #include "fabrication/mesh_io.h"
 #include "fabrication/mesh_validity.h"
+#include "fabrication/print_plates.h"
 #include "fabrication/source_meshes.h"
+#include "fabrication/stl_binary.h"
+#include "fabrication/three_mf.h"
 
 namespace squama::fab {
 
@@ -147,7 +150,29 @@ FabricationResult fabricate(const Project& project, const ScaleLibrary& scales,
 
   r.assembly = assembly_meshes({&project, &r.layouts, &chassis_m, &link_scale, &servo});
   for (const NamedMesh& m : r.assembly) require_solid(m.mesh, "assembly part '" + m.name + "'");
-  r.files.emplace_back("assembly.3mf", three_mf_bytes(r.assembly));
+  std::vector<PrintedPart> printed;
+  size_t chassis = 0;
+  for (const BomPart& p : r.bom.parts) {
+    if (p.kind == "chassis") printed.push_back({p.name, r.chassis_mm[chassis++], 1});
+    if (p.kind == "scale") printed.push_back({p.name, to_file_millimetres(scale_mesh.at(p.name)), p.count});
+  }
+  const std::vector<PrintPlate> plates =
+      arrange_plates(printed, params.bed_x * 1e3, params.bed_y * 1e3, params.bed_gap * 1e3);
+  r.bom.bed_x_mm = params.bed_x * 1e3;
+  r.bom.bed_y_mm = params.bed_y * 1e3;
+  for (size_t k = 0; k < plates.size(); ++k) {
+    BomPlate entry{fmt::format("plates/plate_{}.3mf", k + 1), {}};
+    for (int src : plates[k].source) {
+      if (entry.parts.empty() || entry.parts.back().first != printed[src].name)
+        entry.parts.emplace_back(printed[src].name, 0);
+      ++entry.parts.back().second;
+    }
+    r.files.emplace_back(entry.file, three_mf_bytes(plates[k].parts));
+    r.bom.plates.push_back(std::move(entry));
+  }
+  std::vector<ThreeMfPart> objects;
+  for (const NamedMesh& m : r.assembly) objects.push_back({m.name, m.mesh, !is_bought_part(m.name)});
+  r.files.emplace_back("assembly.3mf", three_mf_bytes(objects));
   r.files.emplace_back("bom.json", bom_json(r.bom));
   r.files.emplace_back("bom.md", bom_markdown(r.bom));
   r.total_seconds = seconds_since(t_all);

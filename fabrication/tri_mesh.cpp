@@ -33,6 +33,13 @@ double signed_volume(const TriMesh& mesh) {
   return v / 6.0;
 }
 
+Point3 facet_normal(const TriMesh& mesh, const std::array<int, 3>& t) {
+  const Point3 n = area_vector(mesh, t);
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(len > 0.0)) return {0.0, 0.0, 0.0};
+  return {n[0] / len, n[1] / len, n[2] / len};
+}
+
 double surface_area(const TriMesh& mesh) {
   double s = 0;
   for (const auto& t : mesh.triangles) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace squama::fab {
@@ -17,6 +18,12 @@ struct TriMesh {
   std::vector<std::array<int, 3>> triangles;
 };
 
+// A mesh with the name a file gives it (an STL header, a 3MF object name).
+struct NamedMesh {
+  std::string name;
+  TriMesh mesh;
+};
+
 struct Box3 {
   Point3 min{0, 0, 0};
   Point3 max{0, 0, 0};
@@ -24,6 +31,9 @@ struct Box3 {
 
 // Signed volume (divergence theorem); positive for an outward-oriented closed mesh.
 double signed_volume(const TriMesh& mesh);
+// The outward unit normal of triangle `t` from its counter-clockwise winding
+// (zero for a degenerate triangle).
+Point3 facet_normal(const TriMesh& mesh, const std::array<int, 3>& t);
 // Total surface area.
 double surface_area(const TriMesh& mesh);
 // Area of the mesh's upward-facing surface projected onto the xy plane: for a

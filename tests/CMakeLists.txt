@@ -30,7 +30,7 @@ squama_test_executable(squama_app_tests app squama_engine squama_gui)
 if(SQUAMA_HAVE_MPI)  # app/CMakeLists.txt: tests/app/mpi_cli_test.cpp runs mpirun
   target_compile_definitions(squama_app_tests PRIVATE SQUAMA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
-squama_test_executable(squama_fabrication_tests fabrication squama_fabrication)
+squama_test_executable(squama_fabrication_tests fabrication squama_fabrication PkgConfig::MINIZIP)
 
 # Layers only point down (a script over the sources; it checks itself first).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -49,3 +49,9 @@ add_test(NAME "fuzz: mutated projects, designs, policies, checkpoints and scale 
                  --source ${PROJECT_SOURCE_DIR} --cases ${SQUAMA_FUZZ_CASES} --seed 1 --timeout 120)
 set_tests_properties("fuzz: mutated projects, designs, policies, checkpoints and scale CSVs exit 0 or 2 with a located message"
                      PROPERTIES TIMEOUT 1800)
+
+# Independent check of fabricate's files (admesh for the STLs, Python's zip
+# and XML readers for the 3MF packages) on every project and 3 random designs.
+add_test(NAME "fabrication outputs: admesh finds every STL closed with normals that agree with the winding, and every 3MF parses with named objects on the bed"
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_fabrication_outputs.py
+                 --squama $<TARGET_FILE:squama> --source ${PROJECT_SOURCE_DIR})

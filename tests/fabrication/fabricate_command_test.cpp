@@ -51,6 +51,17 @@ TEST_CASE("fabricate: five_link_fab writes valid STL parts that read back with t
   const std::vector<NamedMesh> assembly = read_mesh_file(out / "assembly.3mf");
   CHECK(static_cast<int>(assembly.size()) == 5 + slots + 4);
   CHECK(fs::exists(out / "bom.md"));
+
+  // Print plates on the default 220 x 220 mm bed hold every printed part once.
+  CHECK(bom["bed_mm"] == nlohmann::json::array({220.0, 220.0}));
+  int on_plates = 0, in_files = 0;
+  for (const auto& plate : bom["plates"]) {
+    CHECK(fs::exists(out / plate["file"].get<std::string>()));
+    for (const auto& p : plate["parts"]) on_plates += p["count"].get<int>();
+    in_files += static_cast<int>(read_mesh_file(out / plate["file"].get<std::string>()).size());
+  }
+  CHECK(on_plates == 5 + slots);
+  CHECK(in_files == on_plates);
 }
 
 TEST_CASE("fabricate: --design overrides the project's orientations") {

@@ -9,6 +9,7 @@
 #include "engine/util/atomic_file.h"
 #include "fabrication/fabricate.h"
 #include "fabrication/mesh_primitives.h"
+#include "fabrication/stl_binary.h"
 #include "test_paths.h"
 
 using namespace squama;

@@ -13,6 +13,7 @@
 #include "fabrication/mesh_io.h"
 #include "fabrication/mesh_primitives.h"
 #include "fabrication/mesh_measure.h"
+#include "fabrication/stl_binary.h"
 #include "test_paths.h"
 
 using namespace squama;

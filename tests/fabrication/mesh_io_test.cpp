@@ -2,33 +2,16 @@
 
 #include <catch2/catch.hpp>
 
-#include <cstdint>
-#include <cstring>
 #include <fstream>
 
 #include "engine/util/atomic_file.h"
 #include "fabrication/mesh_primitives.h"
+#include "fabrication/stl_binary.h"
+#include "fabrication/three_mf.h"
 #include "test_paths.h"
 
 using namespace squama;
 using namespace squama::fab;
-
-namespace {
-
-std::uint32_t u32_at(const std::string& bytes, size_t offset) {
-  std::uint32_t v = 0;
-  std::memcpy(&v, bytes.data() + offset, 4);
-  return v;
-}
-
-}  // namespace
-
-TEST_CASE("mesh io: a binary STL is an 80-byte header, a count and 50 bytes per triangle") {
-  const NamedMesh box{"box", box_mesh({0, 0, 0}, {10, 20, 30})};
-  const std::string bytes = stl_binary_bytes(box);
-  REQUIRE(bytes.size() == 84 + 50 * 12);
-  CHECK(u32_at(bytes, 80) == 12);
-}
 
 TEST_CASE("mesh io: an STL reads back welded, with the same triangles and volume") {
   const NamedMesh box{"box", box_mesh({-5, 0, 1}, {10, 20, 30})};
@@ -42,17 +25,26 @@ TEST_CASE("mesh io: an STL reads back welded, with the same triangles and volume
   CHECK(euler_characteristic(back[0].mesh) == 2);
 }
 
-TEST_CASE("mesh io: a 3MF holds every part as its own mesh") {
-  const std::vector<NamedMesh> parts = {{"a", box_mesh({0, 0, 0}, {1, 1, 1})},
-                                        {"b", box_mesh({5, 0, 0}, {7, 1, 1})},
-                                        {"c", cylinder_mesh({0, 5}, 1.0, 0.0, 2.0, 12)}};
+// assimp names a 3MF's objects "Object_<id>" whatever their name attribute
+// says; three_mf_test reads the names from the model itself.
+TEST_CASE("mesh io: a 3MF reads back part by part, placed by its build items") {
+  const std::vector<ThreeMfPart> parts = {{"a", box_mesh({0, 0, 0}, {1, 1, 1})},
+                                          {"b", box_mesh({5, 0, 0}, {7, 1, 1})},
+                                          {"c", cylinder_mesh({0, 5}, 1.0, 0.0, 2.0, 12)}};
   const auto dir = test::temp_dir("mesh_io_3mf");
   write_file_atomic(dir / "parts.3mf", three_mf_bytes(parts));
   const std::vector<NamedMesh> back = read_mesh_file(dir / "parts.3mf");
   REQUIRE(back.size() == 3);
-  double total = 0;
-  for (const NamedMesh& m : back) total += signed_volume(m.mesh);
-  CHECK(total == Approx(1.0 + 2.0 + signed_volume(parts[2].mesh)).epsilon(1e-5));
+  for (size_t i = 0; i < parts.size(); ++i) {
+    INFO(parts[i].name);
+    CHECK(signed_volume(back[i].mesh) == Approx(signed_volume(parts[i].mesh)).epsilon(1e-5));
+    // Stored about its own origin, placed back by the item's translation.
+    const Box3 b = bounding_box(back[i].mesh), want = bounding_box(parts[i].mesh);
+    for (int c = 0; c < 3; ++c) {
+      CHECK(b.min[c] == Approx(want.min[c]).margin(1e-6));
+      CHECK(b.max[c] == Approx(want.max[c]).margin(1e-6));
+    }
+  }
 }
 
 TEST_CASE("mesh io: a missing or unreadable mesh file is a user error naming it") {
