@@ -66,6 +66,10 @@ void add_scales_import_command(CLI::App& scales) {
   cmd->add_option("--footprint-mm", opt->footprint, "Scale footprint length and width in mm (default 10 10)")
       ->expected(2);
   cmd->add_option("--description", opt->import.description, "Description (default: generated)");
+  cmd->add_option("--mesh", opt->import.mesh,
+                  "The measured part's printable mesh, relative to the data dir (e.g. "
+                  "meshes/scale_sawtooth.stl); squama fabricate prints it");
+  cmd->add_option("--material", opt->import.material, "What the measured part was printed in (e.g. PLA, TPU 95A)");
   cmd->add_flag("--force", opt->force, "Replace an existing ID.toml");
   cmd->callback([opt] {
     fs::path out_dir = scales_dir_or_default(opt->out_dir);
@@ -76,6 +80,10 @@ void add_scales_import_command(CLI::App& scales) {
     opt->import.footprint_length_mm = opt->footprint[0];
     opt->import.footprint_width_mm = opt->footprint[1];
     opt->import.measurements = measurements_ref(opt->csv, out_dir);
+    std::error_code ec;
+    if (!opt->import.mesh.empty() && !fs::is_regular_file(data_dir() / opt->import.mesh, ec))
+      throw UserError(fmt::format("--mesh {}: no such file under the data dir {}", opt->import.mesh,
+                                  data_dir().string()));
     std::vector<DirectionStats> d = read_measurements(opt->csv);
     const std::string text = measured_scale_toml(opt->import, d);
     ScaleType s = read_scale_text(text, target);  // validated before anything is written

@@ -44,7 +44,7 @@ std::vector<NamedMesh> assembly_meshes(const AssemblyInput& in) {
     out.push_back(placed(name + "_chassis", (*in.chassis)[i], pose[i]));
     const ChassisLayout& lay = (*in.layouts)[i];
     for (size_t s = 0; s < lay.slots.size(); ++s) {
-      const TriMesh scale = mounted_scale((*in.link_scale)[i], lay.slots[s], lay.thickness);
+      const TriMesh scale = mounted_scale((*in.link_scale)[i], lay.slots[s], in.scale_flange + lay.thickness);
       out.push_back(placed(name + "_scale_" + std::to_string(s + 1), scale, pose[i]));
     }
   }

@@ -27,6 +27,7 @@ struct AssemblyInput {
   const std::vector<TriMesh>* chassis = nullptr;        // per link, metres, link frame
   const std::vector<TriMesh>* link_scale = nullptr;     // per link, its scale part, metres
   const TriMesh* servo = nullptr;                       // metres
+  double scale_flange = 0.0;  // m, ChassisParams::scale_flange: the plug starts above it
 };
 
 // Parts named <link>_chassis, <link>_scale_<k> (printed) and servo_<joint>

@@ -20,7 +20,7 @@ std::string bom_json(const BillOfMaterials& bom) {
   for (const BomPart& p : bom.parts)
     j["parts"].push_back({{"name", p.name}, {"kind", p.kind}, {"file", p.file}, {"count", p.count},
                           {"printed_area_mm2", p.printed_area_mm2}, {"volume_mm3", p.volume_mm3},
-                          {"triangles", p.triangles}});
+                          {"triangles", p.triangles}, {"material", p.material}});
   j["links"] = nlohmann::json::array();
   for (const BomLink& l : bom.links)
     j["links"].push_back({{"name", l.name}, {"scale", l.scale}, {"orientation_deg", l.orientation_deg},
@@ -45,11 +45,12 @@ std::string bom_json(const BillOfMaterials& bom) {
 
 std::string bom_markdown(const BillOfMaterials& bom) {
   std::string s = fmt::format("# Bill of materials: {}\n\n## Parts\n\n", bom.project);
-  s += "| part | kind | file | count | printed area (mm²) | volume each (mm³) |\n";
-  s += "| --- | --- | --- | ---: | ---: | ---: |\n";
+  s += "| part | kind | file | material | count | printed area (mm²) | volume each (mm³) |\n";
+  s += "| --- | --- | --- | --- | ---: | ---: | ---: |\n";
   for (const BomPart& p : bom.parts)
-    s += fmt::format("| {} | {} | {} | {} | {:.1f} | {:.1f} |\n", p.name, p.kind,
-                     p.file.empty() ? "(bought)" : p.file, p.count, p.printed_area_mm2, p.volume_mm3);
+    s += fmt::format("| {} | {} | {} | {} | {} | {:.1f} | {:.1f} |\n", p.name, p.kind,
+                     p.file.empty() ? "(bought)" : p.file, p.material.empty() ? "-" : p.material, p.count,
+                     p.printed_area_mm2, p.volume_mm3);
   s += "\n## Scales per link\n\n";
   s += "| link | scale | orientation (deg) | slots | grid | dropped at edge | dropped at mounts |\n";
   s += "| --- | --- | ---: | ---: | ---: | ---: | ---: |\n";

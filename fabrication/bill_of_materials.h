@@ -17,6 +17,7 @@ struct BomPart {
   double printed_area_mm2 = 0.0;  // per part, top surface projected on the bed
   double volume_mm3 = 0.0;        // per part
   int triangles = 0;
+  std::string material;  // printed parts: what to print it in
 };
 
 struct BomLink {

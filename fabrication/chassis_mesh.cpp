@@ -25,9 +25,9 @@ TriMesh chassis_plate_mesh(const ChassisLayout& lay, const ChassisParams& params
   return mesh_difference(plate, cutters);
 }
 
-TriMesh mounted_scale(const TriMesh& scale, const Slot& slot, double plate_thickness) {
+TriMesh mounted_scale(const TriMesh& scale, const Slot& slot, double plug_top) {
   TriMesh m = scale;
-  for (auto& p : m.vertices) p = {p[0], -p[1], plate_thickness - p[2]};  // 180 deg about x
+  for (auto& p : m.vertices) p = {p[0], -p[1], plug_top - p[2]};  // 180 deg about x
   return transformed(m, slot.angle, {slot.centre.x, slot.centre.y, 0.0});
 }
 

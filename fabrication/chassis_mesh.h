@@ -10,9 +10,11 @@ namespace squama::fab {
 
 TriMesh chassis_plate_mesh(const ChassisLayout& layout, const ChassisParams& params);
 
-// A scale part (plug z in [0, t], body above) as mounted under the plate:
-// flipped about the x axis so the plug fills the slot and the body hangs
-// below z = 0, its principal axis along the slot's, at the slot's centre.
-TriMesh mounted_scale(const TriMesh& scale, const Slot& slot, double plate_thickness);
+// A scale part in its print frame (flange z in [0, f], plug z in [f, plug_top],
+// friction surface above) as mounted in the plate: turned over about the x
+// axis so the plug fills the slot (z in [0, plug_top - f]), the flange rests on
+// the plate's top face and the friction surface hangs below z = 0; its
+// principal axis along the slot's, at the slot's centre.
+TriMesh mounted_scale(const TriMesh& scale, const Slot& slot, double plug_top);
 
 }  // namespace squama::fab

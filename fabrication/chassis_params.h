@@ -6,6 +6,9 @@ namespace squama::fab {
 
 struct ChassisParams {
   double plate_thickness = 3e-3;     // also the height of a scale's plug
+  double scale_flange = 1e-3;        // thickness of the flange below a scale part's plug (print frame),
+                                     // which rests on the plate's top face once mounted
+  double scale_flange_overhang = 1e-3;  // the flange's reach beyond the footprint, per side
   double slot_clearance = 0.2e-3;    // per side, between scale plug and slot wall
   double key_chamfer = 3e-3;         // 45 deg chamfer legs on a plug's two +x corners (the key)
   double slot_web = 2e-3;            // material left between neighbouring slots

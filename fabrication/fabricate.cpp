@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -56,24 +57,51 @@ TriMesh load_part_mesh(const fs::path& file, const std::string& source, const st
   return m;
 }
 
-// The scale's mesh, checked against its footprint and against the keyed slot
-// of `lay` (every plug vertex, z up to the plate thickness, inside the slot
-// outline centred on the origin: exact, the outline being convex).
+// The scale's mesh in its print frame (meshes/README.md): a flange from z = 0
+// to params.scale_flange that reaches beyond the slot on every side, so the
+// part cannot pass through it, and above it the plug and friction surface,
+// every vertex inside the keyed slot outline of `lay` centred on the origin
+// (exact, the outline being convex), so the part drops into the slot from
+// above in the design orientation only.
 TriMesh load_scale_mesh(const ScaleType& scale, const ChassisLayout& lay, const ChassisParams& params) {
   if (scale.mesh.empty())
-    throw_user_error(scale.source_file, 0, "mesh", "not set; fabrication needs the scale's printable mesh");
-  TriMesh m = load_part_mesh(data_dir() / scale.mesh, scale.source_file, "mesh");
-  const Box3 b = bounding_box(m);
-  const double tol = params.slot_clearance;
-  if (b.max[0] - b.min[0] > scale.footprint_length_mm * 1e-3 + tol ||
-      b.max[1] - b.min[1] > scale.footprint_width_mm * 1e-3 + tol)
     throw_user_error(scale.source_file, 0, "mesh",
-                     fmt::format("{} is {:.1f} x {:.1f} mm, larger than footprint_mm [{}, {}]", scale.mesh,
-                                 (b.max[0] - b.min[0]) * 1e3, (b.max[1] - b.min[1]) * 1e3,
-                                 scale.footprint_length_mm, scale.footprint_width_mm));
+                     "not set; fabrication needs the scale's printable mesh (a shape that makes its "
+                     "friction profile, meshes/README.md); no other type's mesh is substituted");
+  TriMesh m = load_part_mesh(data_dir() / scale.mesh, scale.source_file, "mesh");
+  const double f = params.scale_flange, eps = 1e-9;
+  Box3 flange{{1e9, 1e9, 0}, {-1e9, -1e9, 0}}, above = flange;
+  for (const Point3& p : m.vertices) {
+    Box3& b = p[2] <= f + eps ? flange : above;
+    for (int c = 0; c < 2; ++c) b.min[c] = std::min(b.min[c], p[c]), b.max[c] = std::max(b.max[c], p[c]);
+  }
+  const double tol = params.slot_clearance;
+  if (above.max[0] - above.min[0] > scale.footprint_length_mm * 1e-3 + tol ||
+      above.max[1] - above.min[1] > scale.footprint_width_mm * 1e-3 + tol)
+    throw_user_error(scale.source_file, 0, "mesh",
+                     fmt::format("{} is {:.1f} x {:.1f} mm above its flange, larger than footprint_mm [{}, {}]",
+                                 scale.mesh, (above.max[0] - above.min[0]) * 1e3,
+                                 (above.max[1] - above.min[1]) * 1e3, scale.footprint_length_mm,
+                                 scale.footprint_width_mm));
+  const double reach = 0.5e-3;  // the least bearing beyond the slot wall
+  const double hx = 0.5 * lay.slot_length + reach, hy = 0.5 * lay.slot_width + reach;
+  if (!(flange.min[0] <= -hx && flange.max[0] >= hx && flange.min[1] <= -hy && flange.max[1] >= hy))
+    throw_user_error(scale.source_file, 0, "mesh",
+                     fmt::format("{} has no flange to hold it in its slot: its part from z = 0 to {:.1f} mm "
+                                 "must reach {:.1f} mm beyond the {:.1f} x {:.1f} mm slot on every side, so "
+                                 "the ground cannot push the scale through (see meshes/README.md)",
+                                 scale.mesh, f * 1e3, reach * 1e3, lay.slot_length * 1e3, lay.slot_width * 1e3));
+  const double fx = scale.footprint_length_mm * 1e-3 + 2 * params.scale_flange_overhang + tol,
+               fy = scale.footprint_width_mm * 1e-3 + 2 * params.scale_flange_overhang + tol;
+  if (flange.max[0] - flange.min[0] > fx || flange.max[1] - flange.min[1] > fy)
+    throw_user_error(scale.source_file, 0, "mesh",
+                     fmt::format("{}: its flange is {:.1f} x {:.1f} mm, wider than the footprint plus {:.1f} mm "
+                                 "per side: neighbouring flanges would overlap",
+                                 scale.mesh, (flange.max[0] - flange.min[0]) * 1e3,
+                                 (flange.max[1] - flange.min[1]) * 1e3, params.scale_flange_overhang * 1e3));
   const std::vector<Vec2> slot = keyed_outline(lay.slot_length, lay.slot_width, lay.slot_chamfer);
   for (const Point3& p : m.vertices)
-    if (p[2] <= params.plate_thickness + 1e-9 && !inside_convex(slot, {p[0], p[1]}, 1e-9))
+    if (p[2] > f + eps && !inside_convex(slot, {p[0], p[1]}, 1e-9))
       throw_user_error(scale.source_file, 0, "mesh",
                        fmt::format("{}: the plug does not fit the keyed slot: its point ({:.2f}, {:.2f}, "
                                    "{:.2f}) mm is outside the footprint with both +x corners chamfered "
@@ -85,7 +113,7 @@ TriMesh load_scale_mesh(const ScaleType& scale, const ChassisLayout& lay, const 
 BomPart part_entry(const std::string& name, const std::string& kind, const std::string& file,
                    int count, const TriMesh& mm) {
   return {name, kind, file, count, projected_top_area(mm), signed_volume(mm),
-          static_cast<int>(mm.triangles.size())};
+          static_cast<int>(mm.triangles.size()), ""};
 }
 
 }  // namespace
@@ -115,6 +143,7 @@ FabricationResult fabricate(const Project& project, const ScaleLibrary& scales,
     const std::string file = "stl/" + stem + ".stl";
     r.files.emplace_back(file, stl_binary_bytes({stem, mm}));
     r.bom.parts.push_back(part_entry(stem, "chassis", file, 1, mm));
+    r.bom.parts.back().material = "PLA";
     int holes = 0;
     for (const Mount& m : lay.mounts) holes += static_cast<int>(m.holes.size());
     r.bom.links.push_back({link.name, scale.id, std::round(rad_to_deg(lay.orientation) * 1e6) / 1e6,
@@ -137,6 +166,8 @@ FabricationResult fabricate(const Project& project, const ScaleLibrary& scales,
       throw_user_error(scales.at(id).source_file, 0, "id", "file name " + file + " collides with a chassis file");
     r.files.emplace_back(file, stl_binary_bytes({id, mm}));
     r.bom.parts.push_back(part_entry(id, "scale", file, count, mm));
+    r.bom.parts.back().material = scales.at(id).material.empty() ? "not given (scales/" + id + ".toml: material)"
+                                                                  : scales.at(id).material;
   }
   const TriMesh servo = load_part_mesh(data_dir() / "meshes" / "servo_lx16a.stl", "meshes/servo_lx16a.stl", "mesh");
   if (!project.joints.empty()) {
@@ -148,7 +179,7 @@ FabricationResult fabricate(const Project& project, const ScaleLibrary& scales,
   for (const Joint& j : project.joints)
     r.bom.servos.push_back({j.name, project.links[j.parent].name, project.links[j.child].name, j.servo_id});
 
-  r.assembly = assembly_meshes({&project, &r.layouts, &chassis_m, &link_scale, &servo});
+  r.assembly = assembly_meshes({&project, &r.layouts, &chassis_m, &link_scale, &servo, params.scale_flange});
   for (const NamedMesh& m : r.assembly) require_solid(m.mesh, "assembly part '" + m.name + "'");
   std::vector<PrintedPart> printed;
   size_t chassis = 0;

@@ -11,16 +11,28 @@
 
 namespace squama::fab {
 
+// Every scale part, in its print frame: a flange (z from 0 to
+// params.scale_flange) reaching params.scale_flange_overhang beyond the
+// footprint, so it cannot pass through its slot; above it a plug of plate
+// thickness that fits a keyed chassis slot; above that the friction surface,
+// inside the plug's outline. The key: both +x corners of plug and surface
+// are chamfered (params.key_chamfer), so the part drops into its slot from
+// above pointing along its principal axis only (keyed_outline.h). Mounted,
+// the part is turned over: flange on the plate, surface on the ground.
+
 // A directional scale on a `length` x `width` footprint (length along the
-// principal axis +x): a plug of plate thickness (z from 0) that fits a keyed
-// chassis slot, topped by sawtooth ramps that descend toward +x with vertical
-// faces toward -x, so sliding along +x is easy and against it catches. The
-// key: both +x corners are chamfered (params.key_chamfer) through the full
-// height, so the part points along its principal axis (keyed_outline.h).
+// principal axis +x): sawtooth ramps that descend toward +x with vertical
+// faces toward -x, so sliding along +x is easy and against it catches
+// (`directional`, `rearward`).
 TriMesh sawtooth_scale_mesh(double length, double width, const ChassisParams& params);
 
-// An isotropic scale: the same keyed plug topped by a round dome-shaped pad
-// (the key is harmless there; one plug design fits every slot).
+// A lateral scale: the same teeth raked across the principal axis, ramps
+// descending toward +y, so sliding to the left (+y) is easy and to the right
+// catches (`left_right`).
+TriMesh lateral_sawtooth_scale_mesh(double length, double width, const ChassisParams& params);
+
+// An isotropic scale: a round dome-shaped pad; the material, not the shape,
+// sets its friction (the key is harmless there).
 TriMesh pad_scale_mesh(double length, double width, const ChassisParams& params);
 
 // LX-16A-class servo envelope, nominal 45 x 25 x 32 mm body plus a 20 mm horn
@@ -31,7 +43,8 @@ struct SourceMesh {
   std::string file;  // name inside meshes/
   TriMesh mesh;      // metres
 };
-// scale_sawtooth.stl and scale_pad.stl on the shipped 10 x 10 mm footprint, servo_lx16a.stl.
+// scale_sawtooth.stl, scale_lateral.stl and scale_pad.stl on the shipped 10 x 10 mm footprint,
+// servo_lx16a.stl.
 std::vector<SourceMesh> source_meshes();
 
 }  // namespace squama::fab

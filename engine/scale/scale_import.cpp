@@ -187,10 +187,11 @@ std::string measured_scale_toml(const ScaleImport& s, const std::vector<Directio
       "# mu: mean of friction/normal per direction; mu_std: sample std (n - 1); profile points\n"
       "# between measured directions are linearly interpolated on the circle.\n"
       "id = {}\ndescription = {}\nmu = {}\nmu_std = {}\nfootprint_mm = [{}, {}]\n"
-      "provenance = \"measured\"\nmeasurements = {}\n",
+      "provenance = \"measured\"\nmeasurements = {}\n{}{}",
       s.id, quoted(s.id), quoted(description), list(profile_from_measurements(d, false)),
       list(profile_from_measurements(d, true)), s.footprint_length_mm, s.footprint_width_mm,
-      quoted(s.measurements));
+      quoted(s.measurements), s.mesh.empty() ? "" : "mesh = " + quoted(s.mesh) + "\n",
+      s.material.empty() ? "" : "material = " + quoted(s.material) + "\n");
 }
 
 }  // namespace squama

@@ -37,6 +37,8 @@ struct ScaleImport {
   std::string measurements;       // the path written into the scale file
   double footprint_length_mm = 10.0;
   double footprint_width_mm = 10.0;
+  std::string mesh;               // the printed part that was measured (empty: none given)
+  std::string material;           // what it was printed in (empty: not given)
 };
 
 // The scale TOML (format: scales/README.md) with provenance "measured".

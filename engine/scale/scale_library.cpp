@@ -53,6 +53,7 @@ ScaleType read_scale_text(const std::string& text, const fs::path& file) {
   s.footprint_length_mm = fp[0];
   s.footprint_width_mm = fp[1];
   s.mesh = t.string_or("mesh", "");
+  s.material = t.string_or("material", "");
   s.provenance = t.choice_or("provenance", {"nominal", "measured"}, "nominal");
   s.measurements = t.string_or("measurements", "");
   if (s.provenance == "measured" && s.measurements.empty())

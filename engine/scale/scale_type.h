@@ -17,6 +17,7 @@ struct ScaleType {
   double footprint_length_mm = 10.0;     // along the principal axis
   double footprint_width_mm = 10.0;
   std::string mesh;                      // path relative to the data dir (may be added later)
+  std::string material;                  // what the part is printed in, e.g. "PLA" (empty: not given)
   std::string provenance = "nominal";    // "nominal" | "measured"
   std::string measurements;              // raw measurement file (measured scales)
   std::string source_file;               // where it was read from

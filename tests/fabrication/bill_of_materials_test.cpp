@@ -11,9 +11,9 @@ namespace {
 BillOfMaterials sample() {
   BillOfMaterials bom;
   bom.project = "demo";
-  bom.parts = {{"head_chassis", "chassis", "stl/head_chassis.stl", 1, 4000.0, 12000.0, 500},
-               {"rearward_scale", "scale", "stl/rearward_scale.stl", 21, 100.0, 250.0, 80},
-               {"LX-16A", "servo", "", 2, 0.0, 40500.0, 0}};
+  bom.parts = {{"head_chassis", "chassis", "stl/head_chassis.stl", 1, 4000.0, 12000.0, 500, "PLA"},
+               {"rearward_scale", "scale", "stl/rearward_scale.stl", 21, 100.0, 250.0, 80, "TPU 95A"},
+               {"LX-16A", "servo", "", 2, 0.0, 40500.0, 0, ""}};
   bom.links = {{"head", "rearward", 90.0, 21, 24, 2, 1, 4}};
   bom.servos = {{"j1", "head", "tail", 1}, {"j2", "tail", "end", 2}};
   return bom;
@@ -53,8 +53,8 @@ TEST_CASE(
   const std::string md = bom_markdown(sample());
   CHECK_THAT(md, Catch::StartsWith("# Bill of materials: demo\n"));
   CHECK_THAT(md, Catch::Contains(
-                     "| head_chassis | chassis | stl/head_chassis.stl | 1 | 4000.0 | 12000.0 |"));
-  CHECK_THAT(md, Catch::Contains("| LX-16A | servo | (bought) | 2 |"));
+                     "| head_chassis | chassis | stl/head_chassis.stl | PLA | 1 | 4000.0 | 12000.0 |"));
+  CHECK_THAT(md, Catch::Contains("| LX-16A | servo | (bought) | - | 2 |"));
   CHECK_THAT(md, Catch::Contains("| head | rearward | 90.0 | 21 | 24 | 2 | 1 |"));
   CHECK_THAT(md, Catch::Contains("| j2 | 2 | tail | end |"));
   CHECK_THAT(md, Catch::Contains("Estimated filament: 17250 mm³ = 17.25 cm³"));

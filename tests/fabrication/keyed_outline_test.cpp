@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "engine/parsing/project_reader.h"
@@ -12,7 +14,9 @@
 #include "fabrication/fabricate.h"
 #include "fabrication/mesh_io.h"
 #include "fabrication/mesh_primitives.h"
+#include "fabrication/mesh_boolean.h"
 #include "fabrication/mesh_measure.h"
+#include "fabrication/polygon_triangulation.h"
 #include "fabrication/stl_binary.h"
 #include "test_paths.h"
 
@@ -59,7 +63,7 @@ TEST_CASE("keyed outline: each committed scale part fits the plate's slot only i
     if (norm(1e3 * s.centre - hole.centre) < 0.01) slot = &s;
   REQUIRE(slot != nullptr);
 
-  for (const char* file : {"scale_sawtooth.stl", "scale_pad.stl"}) {
+  for (const char* file : {"scale_sawtooth.stl", "scale_lateral.stl", "scale_pad.stl"}) {
     INFO(file);
     const std::vector<NamedMesh> read = read_mesh_file(test::source_dir() / "meshes" / file);
     REQUIRE(read.size() == 1);
@@ -67,12 +71,15 @@ TEST_CASE("keyed outline: each committed scale part fits the plate's slot only i
     for (int quarter = 0; quarter < 4; ++quarter) {
       INFO("turned by " << 90 * quarter << " deg");
       const Slot turned{slot->centre, slot->angle + quarter * kPi / 2};
-      const TriMesh mounted = to_file_millimetres(mounted_scale(part, turned, lay.thickness));
-      // The plug is the part between the plate's faces (z from 0 to the thickness).
+      const TriMesh mounted =
+          to_file_millimetres(mounted_scale(part, turned, c.scale_flange + lay.thickness));
+      // The plug is the part between the plate's faces (z from 0 to the
+      // thickness); the friction surface below passes through the slot too,
+      // the flange above rests on the plate.
       double worst = std::numeric_limits<double>::infinity();  // smallest gap, mm (< 0: collides)
       std::vector<double> edge_gap(hole.outline.size(), std::numeric_limits<double>::infinity());
       for (const Point3& q : mounted.vertices) {
-        if (q[2] < -1e-4) continue;
+        if (q[2] > lay.thickness * 1e3 - 1e-4) continue;
         for (size_t i = 0; i < hole.outline.size(); ++i) {
           const double d = inside_distance(hole.outline, i, {q[0], q[1]});
           worst = std::min(worst, d);
@@ -90,9 +97,12 @@ TEST_CASE("keyed outline: each committed scale part fits the plate's slot only i
 }
 
 TEST_CASE("keyed outline: fabricate rejects a scale mesh whose plug ignores the key, naming the scale file") {
-  // A plain 10 x 10 mm block: the old square plug, which would fit a slot four ways.
+  // A plain 10 x 10 mm block on a proper flange: the old square plug, which
+  // would fit a slot four ways.
   const std::filesystem::path stl = test::temp_dir("unkeyed_scale") / "square.stl";
-  write_file_atomic(stl, stl_binary_bytes({"square", to_file_millimetres(box_mesh({-5e-3, -5e-3, 0}, {5e-3, 5e-3, 4.5e-3}))}));
+  const TriMesh square_plug = mesh_union(box_mesh({-6e-3, -6e-3, 0}, {6e-3, 6e-3, 1e-3}),
+                                         box_mesh({-5e-3, -5e-3, 0.5e-3}, {5e-3, 5e-3, 5.5e-3}));
+  write_file_atomic(stl, stl_binary_bytes({"square", to_file_millimetres(square_plug)}));
   ScaleLibrary scales = ScaleLibrary::load(test::source_dir() / "scales");
   ScaleType square = scales.at("directional");
   square.mesh = stl.string();  // absolute: data_dir() / mesh is the file itself
@@ -106,6 +116,43 @@ TEST_CASE("keyed outline: fabricate rejects a scale mesh whose plug ignores the 
     const std::string msg = e.what();
     CHECK_THAT(msg, Catch::Contains("scales/square.toml: mesh"));
     CHECK_THAT(msg, Catch::Contains("does not fit the keyed slot"));
-    CHECK_THAT(msg, Catch::Contains("point (5.00, -5.00, 0.00) mm"));  // a +x corner, to be chamfered
+    CHECK_THAT(msg, Catch::Contains("point (5.00, "));  // a +x corner, to be chamfered
   }
+}
+
+TEST_CASE("keyed outline: every committed scale part's flange cannot pass through its slot, and fabricate rejects a part without one") {
+  // A convex slot holds no shape of larger area in any position: the flange
+  // (its bed face, z = 0) outweighs the slot, so the ground cannot push the
+  // scale up through the plate, while everything above the flange lies in
+  // the slot (the previous test) and drops in from above.
+  const ChassisParams c;
+  ScaleLibrary scales = ScaleLibrary::load(test::source_dir() / "scales");
+  const Project p = read_project(test::project_path("five_link_fab.toml").string(), scales);
+  const ChassisLayout lay = layout_chassis(p, 0, 0.0, scales.at(p.links[0].scale), c);
+  const double slot_area = 0.5 * twice_signed_area(keyed_outline(lay.slot_length, lay.slot_width, lay.slot_chamfer));
+  CHECK(slot_area == Approx(10.4e-3 * 10.4e-3).epsilon(0.1));
+  for (const char* file : {"scale_sawtooth.stl", "scale_lateral.stl", "scale_pad.stl"}) {
+    INFO(file);
+    const TriMesh m = scaled(read_mesh_file(test::source_dir() / "meshes" / file).front().mesh, 1e-3);
+    double bed_face = 0;
+    for (const auto& t : m.triangles) {
+      const Point3 &u = m.vertices[t[0]], &q = m.vertices[t[1]], &r = m.vertices[t[2]];
+      if (std::max({u[2], q[2], r[2]}) > 1e-9) continue;
+      bed_face += 0.5 * std::abs((q[0] - u[0]) * (r[1] - u[1]) - (q[1] - u[1]) * (r[0] - u[0]));
+    }
+    CHECK(bed_face > 1.2 * slot_area);
+  }
+  // The old plug, a keyed block from z = 0 with no flange, is refused.
+  const std::filesystem::path stl = test::temp_dir("flangeless_scale") / "bare.stl";
+  const TriMesh bare = scaled(read_mesh_file(test::source_dir() / "meshes" / "scale_sawtooth.stl").front().mesh, 1e-3);
+  TriMesh cut = mesh_difference(bare, box_mesh({-7e-3, -7e-3, -1e-3}, {7e-3, 7e-3, c.scale_flange + 0.2e-3}));
+  write_file_atomic(stl, stl_binary_bytes({"bare", to_file_millimetres(cut)}));
+  ScaleType bare_type = scales.at("directional");
+  bare_type.mesh = stl.string();
+  bare_type.source_file = "scales/bare.toml";
+  scales.add(bare_type);
+  Project with_bare = read_project(test::project_path("five_link_fab.toml").string(), scales);
+  for (Link& l : with_bare.links) l.scale = "directional";
+  CHECK_THAT(test::error_of([&] { fabricate(with_bare, scales, with_bare.design.orientation, {}); }),
+             Catch::Contains("scales/bare.toml: mesh") && Catch::Contains("has no flange to hold it in its slot"));
 }

@@ -37,12 +37,15 @@ TEST_CASE("source meshes: the committed files are exactly what the generator wri
   }
 }
 
-TEST_CASE("source meshes: above the plug, every vertical sawtooth face looks toward -x") {
-  // Sliding along the principal axis +x meets only ramps; against it, vertical faces catch.
-  // The key chamfers are vertical too, but face +x and sideways at 45 deg.
-  const ChassisParams c;
-  const TriMesh m = sawtooth_scale_mesh(10e-3, 10e-3, c);
+namespace {
+
+// Sliding toward the easy direction meets only ramps; against it, vertical
+// faces catch. `easy` is +x for the sawtooth (directional, rearward) and +y
+// for the lateral teeth (left_right). The key chamfers are vertical too, but
+// face +x and sideways at 45 deg.
+void check_teeth(const TriMesh& m, Vec2 easy, const ChassisParams& c) {
   double facing_back = 0, ramps = 0, chamfers = 0;  // areas, m^2
+  const double plug_top = c.scale_flange + c.plate_thickness;
   for (const auto& t : m.triangles) {
     const Point3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &d = m.vertices[t[2]];
     const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
@@ -50,44 +53,70 @@ TEST_CASE("source meshes: above the plug, every vertical sawtooth face looks tow
     const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
     const double area = 0.5 * std::sqrt(nx * nx + ny * ny + nz * nz);
     const double zmin = std::min({a[2], b[2], d[2]});
-    if (zmin < c.plate_thickness - 1e-9 || std::abs(nx) < 1e-9 * area) continue;  // plug or y sides
+    const double along = nx * easy.x + ny * easy.y, across = -nx * easy.y + ny * easy.x;
+    if (zmin < plug_top - 1e-9 || std::abs(along) < 1e-9 * area) continue;  // plug, flange or sides
     if (std::abs(nz) > 1e-9 * area) {
-      CHECK(nx > 0);  // ramps descend toward +x
+      CHECK(along > 0);  // ramps descend toward the easy direction
       CHECK(nz > 0);
       ramps += area;
-    } else if (std::abs(ny) > 1e-9 * area) {
-      CHECK(std::abs(std::abs(ny) - nx) < 1e-6 * area);  // 45 deg, facing +x
+    } else if (std::abs(across) > 1e-9 * area) {
+      CHECK(std::abs(std::abs(ny) - nx) < 1e-6 * area);  // a key chamfer: 45 deg, facing +x
       chamfers += area;
     } else {
-      CHECK(nx < 0);
+      CHECK(along < 0);
       facing_back += area;
     }
   }
-  // Three inner vertical faces 1.5 mm high; the one at x = 2.5 mm is narrowed
-  // by the 3 mm chamfers to 9 mm. Ramps: four, 2.5 mm long and 1.5 mm high.
-  CHECK(facing_back == Approx(1.5e-3 * (10e-3 + 10e-3 + 9e-3)).epsilon(1e-6));
   CHECK(ramps > 4 * 2.5e-3 * 9e-3);
-  CHECK(chamfers > 0);
+  CHECK(facing_back > 3 * 1.5e-3 * 7e-3);
+  if (easy.x > 0) {
+    // Three inner vertical faces 1.5 mm high; the one at x = 2.5 mm is
+    // narrowed by the 3 mm chamfers to 9 mm. Ramps: four, 2.5 mm long and 1.5 mm high.
+    CHECK(facing_back == Approx(1.5e-3 * (10e-3 + 10e-3 + 9e-3)).epsilon(1e-6));
+    CHECK(chamfers > 0);
+  }
 }
 
-TEST_CASE("source meshes: both scale plugs have the keyed footprint, +x corners chamfered") {
+}  // namespace
+
+TEST_CASE("source meshes: above the plug, the sawtooth's vertical faces look toward -x, the lateral teeth's toward -y") {
   const ChassisParams c;
-  const double a = c.key_chamfer;
-  for (const TriMesh& m : {sawtooth_scale_mesh(10e-3, 10e-3, c), pad_scale_mesh(10e-3, 10e-3, c)}) {
+  {
+    INFO("sawtooth");
+    check_teeth(sawtooth_scale_mesh(10e-3, 10e-3, c), {1, 0}, c);
+  }
+  {
+    INFO("lateral");
+    check_teeth(lateral_sawtooth_scale_mesh(10e-3, 10e-3, c), {0, 1}, c);
+  }
+}
+
+TEST_CASE("source meshes: every scale part stands on its flange, and above it has the keyed footprint") {
+  const ChassisParams c;
+  const double a = c.key_chamfer, o = c.scale_flange_overhang, f = c.scale_flange;
+  for (const TriMesh& m : {sawtooth_scale_mesh(10e-3, 10e-3, c), lateral_sawtooth_scale_mesh(10e-3, 10e-3, c),
+                           pad_scale_mesh(10e-3, 10e-3, c)}) {
     const Box3 b = bounding_box(m);
-    CHECK(b.min[0] == Approx(-5e-3));
-    CHECK(b.max[0] == Approx(5e-3));
-    CHECK(b.max[1] == Approx(5e-3));
-    // The bed face (z = 0) is the 10 x 10 mm square less two a x a / 2 corners.
+    CHECK(b.min[0] == Approx(-5e-3 - o));
+    CHECK(b.max[0] == Approx(5e-3 + o));
+    CHECK(b.max[1] == Approx(5e-3 + o));
+    CHECK(b.min[2] == Approx(0.0).margin(1e-12));
+    // The bed face (z = 0) is the whole flange, 12 x 12 mm.
     double bottom = 0;
     for (const auto& t : m.triangles) {
       const Point3 &p = m.vertices[t[0]], &q = m.vertices[t[1]], &r = m.vertices[t[2]];
       if (std::max({p[2], q[2], r[2]}) > 1e-12) continue;
       bottom += 0.5 * std::abs((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
     }
-    CHECK(bottom == Approx(1e-4 - a * a).epsilon(1e-9));
-    // No material beyond the chamfer line x + y = 10 mm - a in the +x corners.
-    for (const Point3& p : m.vertices) CHECK(p[0] + std::abs(p[1]) <= 10e-3 - a + 1e-12);
+    CHECK(bottom == Approx((10e-3 + 2 * o) * (10e-3 + 2 * o)).epsilon(1e-9));
+    // Above the flange: inside the footprint, nothing beyond the chamfer line
+    // x + |y| = 10 mm - a in the +x corners.
+    for (const Point3& p : m.vertices) {
+      if (p[2] <= f + 1e-12) continue;
+      CHECK(std::abs(p[0]) <= 5e-3 + 1e-12);
+      CHECK(std::abs(p[1]) <= 5e-3 + 1e-12);
+      CHECK(p[0] + std::abs(p[1]) <= 10e-3 - a + 1e-12);
+    }
   }
 }
 

@@ -48,9 +48,10 @@ TEST_CASE("scale import: profile points between measurements are interpolated on
   CHECK(profile_from_measurements(w, false)[7] == Approx(0.7 - 0.75 * 0.5).margin(1e-12));
 }
 
-TEST_CASE("scale import: the written file reads back as a measured scale") {
+TEST_CASE("scale import: the written file reads back as a measured scale, naming the part that was measured") {
   auto d = read_measurements(data("sawtooth_pull.csv"));
-  ScaleImport s{"sawtooth_measured", "", "tests/data/measurements/sawtooth_pull.csv", 12.0, 8.0};
+  ScaleImport s{"sawtooth_measured", "", "tests/data/measurements/sawtooth_pull.csv", 12.0, 8.0,
+                "meshes/scale_sawtooth.stl", "PLA \"matte\""};
   auto path = test::temp_dir("scale_import") / "sawtooth_measured.toml";
   write_file_atomic(path, measured_scale_toml(s, d));
   ScaleType t = read_scale_file(path);
@@ -62,6 +63,12 @@ TEST_CASE("scale import: the written file reads back as a measured scale") {
   CHECK((*t.mu_std)[0] == Approx(0.01).margin(1e-5));
   CHECK(t.footprint_length_mm == 12.0);
   CHECK(t.footprint_width_mm == 8.0);
+  CHECK(t.mesh == "meshes/scale_sawtooth.stl");
+  CHECK(t.material == "PLA \"matte\"");
+  s.mesh = s.material = "";  // neither given: neither written
+  write_file_atomic(path, measured_scale_toml(s, d));
+  CHECK(read_scale_file(path).mesh.empty());
+  CHECK(read_scale_file(path).material.empty());
 }
 
 TEST_CASE("scale import: every bad row is reported with its line number") {
