@@ -41,12 +41,14 @@ std::vector<PrintPlate> arrange_plates(const std::vector<PrintedPart>& parts, do
       b = bounding_box(m);
     }
     if (b.max[0] > usable_x + 1e-9 || b.max[1] > usable_y + 1e-9)
-      throw UserError(fmt::format(
-          "part '{}' is {:.1f} x {:.1f} mm and does not fit a {:.0f} x {:.0f} mm print bed with {:.0f} mm "
-          "margins in either orientation; give a larger bed (--bed-mm X Y)",
-          p.name, size_x, size_y, bed_x_mm, bed_y_mm, gap_mm));
+      throw UserError(
+          fmt::format("part '{}' is {:.1f} x {:.1f} mm and does not fit a {:.0f} x {:.0f} mm print "
+                      "bed with {:.0f} mm "
+                      "margins in either orientation; give a larger bed (--bed-mm X Y)",
+                      p.name, size_x, size_y, bed_x_mm, bed_y_mm, gap_mm));
     for (int k = 1; k <= p.count; ++k)
-      pieces.push_back({p.count > 1 ? fmt::format("{}_{}", p.name, k) : p.name, m, static_cast<int>(i)});
+      pieces.push_back(
+          {p.count > 1 ? fmt::format("{}_{}", p.name, k) : p.name, m, static_cast<int>(i)});
   }
   // Deepest first, then by name: rows fill with similar parts, deterministically.
   std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) {

@@ -22,19 +22,32 @@ std::string xml_escaped(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
 }
 
 // Shortest text that reads back to the same float (what an STL would store).
-std::string number(double v) { return fmt::format("{}", static_cast<float>(v)); }
+std::string number(double v) {
+  return fmt::format("{}", static_cast<float>(v));
+}
 
 std::string model_xml(const std::vector<ThreeMfPart>& parts) {
   std::string x =
@@ -62,9 +75,10 @@ std::string model_xml(const std::vector<ThreeMfPart>& parts) {
   }
   x += " </resources>\n <build>\n";
   for (size_t i = 0; i < parts.size(); ++i)
-    x += fmt::format("  <item objectid=\"{}\" transform=\"1 0 0 0 1 0 0 0 1 {} {} {}\" printable=\"{}\"/>\n",
-                     i + 1, number(origin[i][0]), number(origin[i][1]), number(origin[i][2]),
-                     parts[i].printable ? 1 : 0);
+    x += fmt::format(
+        "  <item objectid=\"{}\" transform=\"1 0 0 0 1 0 0 0 1 {} {} {}\" printable=\"{}\"/>\n",
+        i + 1, number(origin[i][0]), number(origin[i][1]), number(origin[i][2]),
+        parts[i].printable ? 1 : 0);
   return x + " </build>\n</model>\n";
 }
 
@@ -73,7 +87,8 @@ const char* const kContentTypes =
     "<Types xmlns=\"http://schemas.openxmlformats.org/package/2006/content-types\">\n"
     " <Default Extension=\"rels\" "
     "ContentType=\"application/vnd.openxmlformats-package.relationships+xml\"/>\n"
-    " <Default Extension=\"model\" ContentType=\"application/vnd.ms-package.3dmanufacturing-3dmodel+xml\"/>\n"
+    " <Default Extension=\"model\" "
+    "ContentType=\"application/vnd.ms-package.3dmanufacturing-3dmodel+xml\"/>\n"
     "</Types>\n";
 
 const char* const kRelationships =
@@ -101,7 +116,8 @@ std::string three_mf_bytes(const std::vector<ThreeMfPart>& parts) {
   // minizip writes to a path: a private temporary file, read back and removed.
   std::string path = (fs::temp_directory_path() / "squama-3mf-XXXXXX").string();
   const int fd = ::mkstemp(path.data());
-  SQUAMA_ASSERT(fd >= 0, "3MF: cannot create a temporary file in " + fs::temp_directory_path().string());
+  SQUAMA_ASSERT(fd >= 0,
+                "3MF: cannot create a temporary file in " + fs::temp_directory_path().string());
   ::close(fd);
   zipFile zip = zipOpen64(path.c_str(), APPEND_STATUS_CREATE);
   SQUAMA_ASSERT(zip != nullptr, "3MF: cannot open " + path);

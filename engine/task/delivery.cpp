@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/task/robot_io.h"
 #include "engine/util/check.h"
 #include "engine/util/user_error.h"
 
@@ -18,28 +17,10 @@ enum Sum { kDelivered, kTime, kFinalDistance, kStartDistance, kSums };
 
 Delivery::Delivery(const SimModel& model, const std::vector<double>& orientation,
                    std::shared_ptr<const SimModel> owned)
-    : owned_(std::move(owned)), sim_(model), world_(build_collision_world(model.project())),
-      orientation_(orientation) {
-  const Project& p = model.project();
-  links_ = model.link_count();
-  joints_ = model.joint_count();
-  object_ = p.task.delivery.object;
+    : RobotTask(model, orientation, std::move(owned)),
+      world_(build_collision_world(model.project())) {
+  object_ = model.project().task.delivery.object;
   SQUAMA_ASSERT(object_ >= 0 && object_ < model.object_count(), "the delivered object exists");
-  dt_ = model.steps_per_control() * p.sim.time_step;
-  body_length_ = p.body_length();
-  max_steps_ = std::max(1, int(std::lround(p.task.episode_seconds / dt_)));
-  sim_.reset(orientation_);
-}
-
-bool Delivery::set_design(const std::vector<double>& orientation) {
-  SQUAMA_ASSERT(orientation.size() == orientation_.size(), "one orientation per link");
-  orientation_ = orientation;
-  return true;
-}
-
-Vec2 Delivery::head() const {
-  sim_.link_poses(poses_);
-  return poses_[0].origin();
 }
 
 Vec2 Delivery::object_position() const {
@@ -69,14 +50,15 @@ void Delivery::reset(Rng& rng) {
   const Project& p = sim_.model().project();
   const DeliverySettings& d = p.task.delivery;
   const WorldObject& o = p.world.objects[static_cast<size_t>(object_)];
-  sim_.reset(orientation_);
+  reset_robot();  // placing the object moves no joint
   sim_.link_poses(poses_);
   const LinkPose start = poses_[0];
   zone_ = start.to_world(d.zone);
   // Draw until the object touches nothing (every draw from rng: a pure
   // function of the seed).
   for (int attempt = 0;; ++attempt) {
-    const double r = d.object_distance_min + (d.object_distance_max - d.object_distance_min) * rng.uniform();
+    const double r =
+        d.object_distance_min + (d.object_distance_max - d.object_distance_min) * rng.uniform();
     const double a = d.object_angle * (2.0 * rng.uniform() - 1.0);
     const double spin = d.object_spin * (2.0 * rng.uniform() - 1.0);
     sim_.place_object(object_, start.to_world(r * Vec2{std::cos(a), std::sin(a)}),
@@ -88,9 +70,6 @@ void Delivery::reset(Rng& rng) {
           "wall; move the range further out",
           p.source_file, o.name));
   }
-  sim_.joint_angles(q_);
-  q_prev_ = q_;
-  steps_ = 0;
   delivered_ = diverged_ = false;
   delivered_at_ = 0.0;
   const Vec2 obj = object_position();
@@ -99,7 +78,7 @@ void Delivery::reset(Rng& rng) {
 }
 
 void Delivery::observe(double* obs) const {
-  int k = write_robot_observation(orientation_, q_, q_prev_, dt_, obs);
+  int k = observe_robot(obs);
   sim_.link_poses(poses_);
   sim_.object_poses(objects_);
   const LinkPose& h = poses_[0];
@@ -117,8 +96,7 @@ void Delivery::observe(double* obs) const {
 StepResult Delivery::step(const double* action, Rng& /*rng*/) {
   const Project& p = sim_.model().project();
   const DeliverySettings& d = p.task.delivery;
-  joint_references(p, action, refs_);
-  sim_.set_targets(refs_);
+  apply_action(action);
   StepResult r;
   try {
     sim_.run(sim_.model().steps_per_control());
@@ -127,13 +105,12 @@ StepResult Delivery::step(const double* action, Rng& /*rng*/) {
     r.terminated = true;
     return r;
   }
-  ++steps_;
-  q_prev_.swap(q_);
-  sim_.joint_angles(q_);
+  end_control_step();
   const Vec2 obj = object_position();
   const double to_object = norm(obj - head()), to_zone = norm(obj - zone_);
-  r.reward = (d.approach_weight * (to_object_ - to_object) + d.delivery_weight * (to_zone_ - to_zone)) /
-             body_length_;
+  r.reward =
+      (d.approach_weight * (to_object_ - to_object) + d.delivery_weight * (to_zone_ - to_zone)) /
+      body_length_;
   to_object_ = to_object;
   to_zone_ = to_zone;
   if (to_zone < d.zone_radius) {
@@ -143,7 +120,7 @@ StepResult Delivery::step(const double* action, Rng& /*rng*/) {
     r.terminated = true;
     return r;
   }
-  r.truncated = steps_ >= max_steps_;
+  r.truncated = out_of_time();
   return r;
 }
 

@@ -24,23 +24,17 @@
 #include <vector>
 
 #include "engine/contact/collision_world.h"
-#include "engine/sim/simulator.h"
 #include "engine/task/environment.h"
-#include "engine/util/vec2.h"
+#include "engine/task/robot_task.h"
 
 namespace squama {
 
-class Delivery final : public Environment {
+class Delivery final : public RobotTask<Environment> {
  public:
   Delivery(const SimModel& model, const std::vector<double>& orientation,
            std::shared_ptr<const SimModel> owned = nullptr);
 
   int observation_size() const override { return 2 * links_ + 2 * joints_ + 6; }
-  int action_size() const override { return joints_; }
-  int design_inputs() const override { return 2 * links_; }
-  double control_period() const override { return dt_; }
-  double body_length() const override { return body_length_; }
-  bool set_design(const std::vector<double>& orientation) override;
   void reset(Rng& rng) override;
   void observe(double* obs) const override;
   StepResult step(const double* action, Rng& rng) override;
@@ -51,25 +45,17 @@ class Delivery final : public Environment {
   Vec2 zone() const { return zone_; }
   Vec2 object_position() const;
   bool delivered() const { return delivered_; }
-  const Simulator& simulator() const { return sim_; }
 
  private:
-  Vec2 head() const;
   bool object_clear() const;  // the object touches no link or wall at the current state
 
-  std::shared_ptr<const SimModel> owned_;
-  Simulator sim_;
   CollisionWorld world_;
-  std::vector<double> orientation_;
-  int links_ = 0, joints_ = 0, object_ = 0;
-  double dt_ = 0.5, body_length_ = 0.3;
-  int max_steps_ = 60, steps_ = 0;
+  int object_ = 0;
   Vec2 zone_;
   double to_object_ = 0.0, to_zone_ = 0.0, start_distance_ = 0.0;
   bool delivered_ = false, diverged_ = false;
   double delivered_at_ = 0.0;
-  std::vector<double> q_, q_prev_, refs_;
-  mutable std::vector<LinkPose> poses_, objects_;
+  mutable std::vector<LinkPose> objects_;
 };
 
 }  // namespace squama

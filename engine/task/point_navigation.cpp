@@ -3,30 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/task/robot_io.h"
 #include "engine/util/check.h"
 
 namespace squama {
 
 PointNavigation::PointNavigation(const SimModel& model, const std::vector<double>& orientation,
                                  std::shared_ptr<const SimModel> owned)
-    : owned_(std::move(owned)), sim_(model), orientation_(orientation) {
+    : RobotTask(model, orientation, std::move(owned)) {
   const Project& p = model.project();
-  links_ = model.link_count();
-  joints_ = model.joint_count();
-  dt_ = model.steps_per_control() * p.sim.time_step;
-  body_length_ = p.body_length();
   target_distance_ = p.task.target_distance > 0 ? p.task.target_distance : body_length_;
   arrival_radius_ = p.task.arrival_radius;
   bonus_ = p.task.arrival_bonus;
-  max_steps_ = std::max(1, int(std::lround(p.task.episode_seconds / dt_)));
   line_ = p.task.targets == TargetPattern::line;
-  sim_.reset(orientation_);
-}
-
-Vec2 PointNavigation::head() const {
-  sim_.link_poses(poses_);
-  return poses_[0].origin();
 }
 
 void PointNavigation::new_target(Rng& rng) {
@@ -52,17 +40,8 @@ void PointNavigation::set_route(std::vector<Vec2> waypoints) {
   next_waypoint_ = 0;
 }
 
-bool PointNavigation::set_design(const std::vector<double>& orientation) {
-  SQUAMA_ASSERT(orientation.size() == orientation_.size(), "one orientation per link");
-  orientation_ = orientation;
-  return true;
-}
-
 void PointNavigation::reset(Rng& rng) {
-  sim_.reset(orientation_);
-  sim_.joint_angles(q_);
-  q_prev_ = q_;
-  steps_ = 0;
+  reset_robot();
   metrics_ = NavMetrics{};
   next_waypoint_ = 0;
   if (line_) {
@@ -75,7 +54,7 @@ void PointNavigation::reset(Rng& rng) {
 }
 
 void PointNavigation::observe(double* obs) const {
-  int k = write_robot_observation(orientation_, q_, q_prev_, dt_, obs);
+  int k = observe_robot(obs);
   sim_.link_poses(poses_);
   const double c = std::cos(poses_[0].theta), s = std::sin(poses_[0].theta);
   const Vec2 d = target_ - poses_[0].origin();
@@ -88,15 +67,12 @@ void PointNavigation::action_to_targets(const double* action, std::vector<double
 }
 
 void PointNavigation::begin_step(const double* action) {
-  action_to_targets(action, refs_);
-  sim_.set_targets(refs_);
+  apply_action(action);
 }
 
 StepResult PointNavigation::finish_step(Rng& rng) {
   StepResult r;
-  ++steps_;
-  q_prev_.swap(q_);
-  sim_.joint_angles(q_);
+  end_control_step();
   const double now = norm(target_ - head());
   r.reward = (distance_ - now) / body_length_;
   distance_ = now;
@@ -108,7 +84,7 @@ StepResult PointNavigation::finish_step(Rng& rng) {
     new_target(rng);
   }
   metrics_.seconds = sim_.time();
-  r.truncated = steps_ >= max_steps_;
+  r.truncated = out_of_time();
   return r;
 }
 

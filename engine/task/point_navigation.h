@@ -20,12 +20,12 @@
 #include <memory>
 #include <vector>
 
-#include "engine/sim/simulator.h"
 #include "engine/task/navigation_environment.h"
+#include "engine/task/robot_task.h"
 
 namespace squama {
 
-class PointNavigation final : public NavigationEnvironment {
+class PointNavigation final : public RobotTask<NavigationEnvironment> {
  public:
   // `orientation`: the design [rad], one per link. `owned` (optional) keeps
   // the model alive with the environment (see NavigationProblem::make_env).
@@ -33,11 +33,6 @@ class PointNavigation final : public NavigationEnvironment {
                   std::shared_ptr<const SimModel> owned = nullptr);
 
   int observation_size() const override { return 2 * links_ + 2 * joints_ + 2; }
-  int action_size() const override { return joints_; }
-  int design_inputs() const override { return 2 * links_; }
-  double control_period() const override { return dt_; }
-  double body_length() const override { return body_length_; }
-  bool set_design(const std::vector<double>& orientation) override;
   void reset(Rng& rng) override;
   void observe(double* obs) const override;
   StepResult step(const double* action, Rng& rng) override;
@@ -47,7 +42,6 @@ class PointNavigation final : public NavigationEnvironment {
   // SimulationDiverged), then finish_step(rng). step() is exactly this.
   void begin_step(const double* action);
   void advance() { sim_.step(); }
-  int steps_per_control() const { return sim_.model().steps_per_control(); }
   StepResult finish_step(Rng& rng);
 
   // Follows `waypoints` (world, m) in order from the next reset instead of
@@ -59,30 +53,20 @@ class PointNavigation final : public NavigationEnvironment {
   // Waypoints reached so far on the route.
   int waypoints_reached() const { return metrics_.targets_reached; }
 
-  Vec2 head() const;
   Vec2 target() const { return target_; }
-  const Simulator& simulator() const { return sim_; }
   // Joint references [rad] for an action (clipped to [-1, 1]).
   void action_to_targets(const double* action, std::vector<double>& targets) const;
 
  private:
   void new_target(Rng& rng);
 
-  std::shared_ptr<const SimModel> owned_;
-  Simulator sim_;
-  std::vector<double> orientation_;
-  int links_ = 0, joints_ = 0;
-  double dt_ = 0.5, body_length_ = 0.3, target_distance_ = 0.3;
-  double arrival_radius_ = 0.05, bonus_ = 1.0;
-  int max_steps_ = 60, steps_ = 0;
+  double target_distance_ = 0.3, arrival_radius_ = 0.05, bonus_ = 1.0;
   Vec2 target_;
   double target_start_ = 0.0, distance_ = 0.0, leg_distance_ = 0.0;
   bool line_ = false;  // task.targets = "line"
   Vec2 line_start_, line_direction_;
   std::vector<Vec2> route_;
   size_t next_waypoint_ = 0;  // route_[next_waypoint_ - 1] is the target
-  std::vector<double> q_, q_prev_, refs_;
-  mutable std::vector<LinkPose> poses_;
 };
 
 }  // namespace squama

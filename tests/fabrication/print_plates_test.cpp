@@ -19,7 +19,8 @@ bool overlap(const Box3& a, const Box3& b, double gap) {
 
 }  // namespace
 
-TEST_CASE("print plates: every copy lands once, inside the bed's margins, flat, apart from the others") {
+TEST_CASE(
+    "print plates: every copy lands once, inside the bed's margins, flat, apart from the others") {
   // Six 100 x 20 mm plates and 60 scales of 10 x 10 mm on a 120 x 100 mm bed.
   const std::vector<PrintedPart> parts = {{"plate", box_mesh({-50, -10, 0}, {50, 10, 3}), 6},
                                           {"scale", box_mesh({-5, -5, -1.5}, {5, 5, 3}), 60}};
@@ -53,7 +54,9 @@ TEST_CASE("print plates: every copy lands once, inside the bed's margins, flat, 
   CHECK(plates.size() >= 2);
 }
 
-TEST_CASE("print plates: a part turns a quarter when only that fits, and one that never fits is an error naming it") {
+TEST_CASE(
+    "print plates: a part turns a quarter when only that fits, and one that never fits is an error "
+    "naming it") {
   const std::vector<PrintedPart> tall = {{"tall", box_mesh({0, 0, 0}, {20, 150, 3}), 1}};
   const std::vector<PrintPlate> plates = arrange_plates(tall, 200, 100, 5);
   REQUIRE(plates.size() == 1);

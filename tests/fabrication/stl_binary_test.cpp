@@ -49,7 +49,8 @@ int wrong_normals(const std::string& bytes) {
 
 }  // namespace
 
-TEST_CASE("stl binary: an 80-byte header that is not ASCII STL's, a count and 50 bytes per triangle") {
+TEST_CASE(
+    "stl binary: an 80-byte header that is not ASCII STL's, a count and 50 bytes per triangle") {
   const NamedMesh box{"box", box_mesh({0, 0, 0}, {10, 20, 30})};
   const std::string bytes = stl_binary_bytes(box);
   REQUIRE(bytes.size() == 84 + 50 * 12);
