@@ -112,6 +112,7 @@ scene::Scene SimulationFrames::at(double t) {
     overlay.title = fmt::format("{}  t = {:.2f} s", p.name, t);
     overlay.traces.push_back(in_.trajectory->path(0));
     const std::vector<LinkPose> poses = in_.trajectory->at(t);
+    overlay.objects = in_.trajectory->objects_at(t);
     if (in_.request.view == "simulation3d") return scene::robot3d_scene(p, scene::upright_bodies(p, poses), overlay);
     return scene::scene_from_poses(p, poses, overlay);
   }

@@ -10,7 +10,10 @@
 
 namespace squama {
 
-std::vector<LinkPose> Trajectory::at(double t) const {
+namespace {
+
+std::vector<LinkPose> interpolated(const std::vector<double>& time,
+                                   const std::vector<std::vector<LinkPose>>& poses, double t) {
   if (t <= time.front()) return poses.front();
   if (t >= time.back()) return poses.back();
   size_t hi = static_cast<size_t>(std::upper_bound(time.begin(), time.end(), t) - time.begin());
@@ -24,6 +27,14 @@ std::vector<LinkPose> Trajectory::at(double t) const {
               a.theta + w * wrap_pi(b.theta - a.theta)};
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<LinkPose> Trajectory::at(double t) const { return interpolated(time, poses, t); }
+
+std::vector<LinkPose> Trajectory::objects_at(double t) const {
+  return objects.empty() ? std::vector<LinkPose>{} : interpolated(time, objects, t);
 }
 
 std::vector<Vec2> Trajectory::path(int link) const {
@@ -50,6 +61,14 @@ Trajectory trajectory_from_csv(const CsvTable& table, const Project& project) {
   std::vector<int> cols;
   for (const Link& l : project.links)
     for (const char* suffix : {"_x", "_y", "_theta"}) cols.push_back(need(l.name + suffix));
+  // Objects only when the file records every one of them.
+  std::vector<int> object_cols;
+  bool objects = !project.world.objects.empty();
+  for (const WorldObject& o : project.world.objects)
+    for (const char* suffix : {"_x", "_y", "_theta"}) objects = objects && table.column(o.name + suffix) >= 0;
+  if (objects)
+    for (const WorldObject& o : project.world.objects)
+      for (const char* suffix : {"_x", "_y", "_theta"}) object_cols.push_back(need(o.name + suffix));
   if (table.rows.empty()) throw_user_error(table.file, 0, "", "the trajectory has no rows");
   Trajectory tr;
   for (size_t r = 0; r < table.rows.size(); ++r) {
@@ -62,6 +81,12 @@ Trajectory trajectory_from_csv(const CsvTable& table, const Project& project) {
     for (size_t i = 0; i < sample.size(); ++i)
       sample[i] = {row[cols[3 * i]], row[cols[3 * i + 1]], row[cols[3 * i + 2]]};
     tr.poses.push_back(std::move(sample));
+    if (objects) {
+      std::vector<LinkPose> placed(project.world.objects.size());
+      for (size_t i = 0; i < placed.size(); ++i)
+        placed[i] = {row[object_cols[3 * i]], row[object_cols[3 * i + 1]], row[object_cols[3 * i + 2]]};
+      tr.objects.push_back(std::move(placed));
+    }
   }
   return tr;
 }

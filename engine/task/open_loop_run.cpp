@@ -25,6 +25,7 @@ TrajectorySample sample(const Simulator& sim, double previous_heading, bool firs
   TrajectorySample out;
   out.t = sim.time();
   sim.link_poses(out.links);
+  sim.object_poses(out.objects);
   sim.joint_angles(out.joint_angles);
   const Project& p = sim.model().project();
   double mass = 0.0;
@@ -90,11 +91,13 @@ std::string trajectory_csv(const Project& p, const std::vector<TrajectorySample>
   std::string out = "t,com_x,com_y,heading_rad";
   for (const Joint& j : p.joints) out += "," + j.name + "_rad";
   for (const Link& l : p.links) out += fmt::format(",{0}_x,{0}_y,{0}_theta", l.name);
+  for (const WorldObject& o : p.world.objects) out += fmt::format(",{0}_x,{0}_y,{0}_theta", o.name);
   out += "\n";
   for (const TrajectorySample& s : samples) {
     out += fmt::format("{:.4f},{:.6f},{:.6f},{:.6f}", s.t, s.com.x, s.com.y, s.heading);
     for (double q : s.joint_angles) out += fmt::format(",{:.6f}", q);
     for (const LinkPose& l : s.links) out += fmt::format(",{:.6f},{:.6f},{:.6f}", l.x, l.y, l.theta);
+    for (const LinkPose& o : s.objects) out += fmt::format(",{:.6f},{:.6f},{:.6f}", o.x, o.y, o.theta);
     out += "\n";
   }
   return out;

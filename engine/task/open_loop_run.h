@@ -18,6 +18,7 @@ struct TrajectorySample {
   double heading = 0.0;  // rad, unwrapped mass-weighted circular mean of link headings
   std::vector<double> joint_angles;
   std::vector<LinkPose> links;
+  std::vector<LinkPose> objects;  // per [[world.object]], its frame's pose
 };
 
 struct RunSummary {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/io/csv_table.h"
+#include "engine/io/trajectory.h"
 #include "engine/sim/sim_model.h"
 #include "engine/sim/simulator.h"
 #include "engine/util/angles.h"
@@ -62,4 +63,19 @@ TEST_CASE("open loop run: trajectory.csv has the documented columns and one row 
   CHECK(t.rows.size() == run.samples.size());
   const nlohmann::json j = summary_json(run.summary);
   CHECK(j["heading_change_deg"].get<double>() == Approx(rad_to_deg(run.summary.heading_change)));
+}
+
+TEST_CASE("open loop run: trajectory.csv records every object's pose, so a replay draws the box where it was shoved") {
+  const Project p = test::shipped_project("three_link_push.toml");
+  SimModel model(p, test::shipped_scales());
+  Simulator sim(model);
+  const OpenLoopRun run = run_open_loop(sim, p.sim.duration, 0.5);
+  const CsvTable t = parse_csv(trajectory_csv(p, run.samples), "trajectory.csv");
+  const std::string o = p.world.objects[0].name;
+  CHECK(t.columns.size() == 4 + p.joints.size() + 3 * p.links.size() + 3);
+  REQUIRE(t.column(o + "_x") >= 0);
+  const Trajectory tr = trajectory_from_csv(t, p);
+  const LinkPose first = tr.objects_at(tr.start())[0], last = tr.objects_at(tr.end())[0];
+  CHECK(norm(last.origin() - first.origin()) > 0.05);  // the robot moved it
+  CHECK(first.x == Approx(run.samples.front().objects[0].x).margin(1e-6));
 }
