@@ -63,6 +63,9 @@ void editor_pane(Workbench& wb) {
   ImGui::Separator();
   ImGui::TextUnformatted("Joints");
   joint_table(wb);
+  ImGui::Separator();
+  if (ImGui::CollapsingHeader("Task", ImGuiTreeNodeFlags_DefaultOpen)) task_fields(wb);
+  if (ImGui::CollapsingHeader("Simulation")) simulation_fields(wb);
 }
 
 }  // namespace

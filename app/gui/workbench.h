@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "app/gui/fabrication_panel.h"
 #include "app/gui/run_panel.h"
@@ -47,8 +48,23 @@ void save(Workbench& wb);
 
 void draw_workbench(Workbench& wb);
 
-// The editor tables (app/gui/project_tables.cpp).
+// The editor tables (app/gui/project_tables.cpp) and the task and
+// simulation fields (app/gui/task_fields.cpp).
 void link_table(Workbench& wb);
 void joint_table(Workbench& wb);
+void task_fields(Workbench& wb);
+void simulation_fields(Workbench& wb);
+
+// The numeric fields those show for a project (choices are drawn apart):
+// labels with the project member each edits, for the task's type.
+struct EditorField {
+  enum class Kind { number, degrees, vec2 };  // degrees: the member holds radians
+  const char* label;
+  Kind kind;
+  double* value;  // number, degrees
+  Vec2* vec;      // vec2
+};
+std::vector<EditorField> task_field_list(Project& project);
+std::vector<EditorField> simulation_field_list(Project& project);
 
 }  // namespace squama::gui

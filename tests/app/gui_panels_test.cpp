@@ -188,3 +188,40 @@ TEST_CASE("gui: the fabrication tab shows the generated chassis") {
   }
   CHECK(chassis > 500);
 }
+
+TEST_CASE("gui: the editor shows the fields of the project's task, and an edit through one lands in the saved file") {
+  gui::Workbench wb = gui::open_workbench(test::project_path("robot_s_push_cube.toml").string(), kScales);
+  std::vector<gui::EditorField> fields = gui::task_field_list(wb.project);
+  auto find = [&](const std::string& label) -> const gui::EditorField* {
+    for (const gui::EditorField& f : fields)
+      if (label == f.label) return &f;
+    return nullptr;
+  };
+  const gui::EditorField* radius = find("zone radius m");
+  REQUIRE(radius);
+  CHECK(radius->value == &wb.project.task.delivery.zone_radius);
+  REQUIRE(find("zone m (head frame)"));
+  CHECK(find("line angle deg") == nullptr);  // a point-navigation field
+  *radius->value = 0.21;
+  *find("object spin +- deg")->value = 0.5;
+  const fs::path file = test::temp_dir("gui_task_fields") / "edited.toml";
+  wb.save_path = file.string();
+  gui::save(wb);
+  INFO(wb.status);
+  const gui::Workbench back = gui::open_workbench(file.string(), kScales);
+  CHECK(back.project.task.delivery.zone_radius == 0.21);
+  CHECK(back.project.task.delivery.object_spin == Approx(0.5));
+  // The editor draws them (and the simulation fields) without a fault.
+  gui::OffscreenRenderer r(900, 600);
+  r.render_ui([&] { gui::draw_workbench(wb); });
+
+  // Point navigation: the line angle shows only for line targets.
+  gui::Workbench nav = gui::open_workbench(test::project_path("three_link_track.toml").string(), kScales);
+  fields = gui::task_field_list(nav.project);
+  REQUIRE(find("line angle deg"));
+  nav.project.task.targets = TargetPattern::random;
+  fields = gui::task_field_list(nav.project);
+  CHECK(find("line angle deg") == nullptr);
+  CHECK(find("arrival radius m"));
+  CHECK(gui::simulation_field_list(nav.project).front().value == &nav.project.sim.time_step);
+}
