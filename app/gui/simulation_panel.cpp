@@ -25,7 +25,7 @@ void sync_live_simulation(LiveSimulation& sim, const Project& project, const Sca
   sim.build_error.clear();
   try {
     ActionRule policy;
-    if (!sim.policy_file.empty() && project.task.type == TaskType::point_navigation)
+    if (!sim.policy_file.empty() && is_policy_task(project.task.type))
       policy = navigation_policy_rule(load_policy(sim.policy_file), project, sim.policy_file);
     sim.model = std::make_unique<SimModel>(project, scales);
     LiveRunOptions options;
@@ -84,7 +84,7 @@ void view_and_policy_controls(LiveSimulation& sim, const Project& project) {
   ImGui::RadioButton("top", &sim.view, 1);
   ImGui::SameLine();
   ImGui::RadioButton("3D", &sim.view, 2);
-  if (project.task.type != TaskType::point_navigation) return;
+  if (!is_policy_task(project.task.type)) return;
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-160);
   ImGui::InputTextWithHint("##policy", "policy.json (squama train --out DIR)", &sim.policy_input);

@@ -75,8 +75,8 @@ ViewInputs load_view_inputs(const ViewRequest& q) {
     in.project.design.orientation = read_design_file(q.design_file, in.project);
   if (!trajectory.empty()) in.trajectory = trajectory_from_csv(read_csv(trajectory), in.project);
   if (!in.policy_file.empty()) {
-    if (in.project.task.type != TaskType::point_navigation)
-      throw UserError(fmt::format("--policy: {} has no point_navigation task to run a policy on",
+    if (!is_policy_task(in.project.task.type))
+      throw UserError(fmt::format("--policy: {} has no point_navigation or delivery task to run a policy on",
                                   in.project.source_file));
     in.policy = navigation_policy_rule(load_policy(in.policy_file), in.project, in.policy_file);
   }

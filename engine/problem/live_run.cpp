@@ -9,11 +9,22 @@ namespace squama {
 
 LiveRun::LiveRun(const SimModel& model, LiveRunOptions options, ActionRule policy)
     : options_(options), gait_(model.project().joints.size()) {
-  if (model.project().task.type == TaskType::point_navigation) {
-    nav_ = std::make_unique<PointNavigation>(model, model.project().design.orientation);
+  const TaskType type = model.project().task.type;
+  if (is_policy_task(type)) {
+    const std::vector<double>& design = model.project().design.orientation;
+    if (type == TaskType::point_navigation) {
+      auto nav = std::make_unique<PointNavigation>(model, design);
+      nav_ = nav.get();
+      phased_ = nav.get();
+      task_ = std::move(nav);
+    } else {
+      auto delivery = std::make_unique<Delivery>(model, design);
+      phased_ = delivery.get();
+      task_ = std::move(delivery);
+    }
     policy_ = std::move(policy);
-    obs_.resize(nav_->observation_size());
-    action_.resize(nav_->action_size());
+    obs_.resize(task_->observation_size());
+    action_.resize(task_->action_size());
   } else {
     sim_ = std::make_unique<Simulator>(model);
   }
@@ -32,14 +43,14 @@ void LiveRun::set_frame_dt(double seconds) {
 }
 
 const char* LiveRun::controller() const {
-  if (nav_) return policy_ ? "policy" : "zero actions (no policy)";
+  if (task_) return policy_ ? "policy" : "zero actions (no policy)";
   return model().project().task.type == TaskType::open_loop ? "open-loop gait" : "rest angles held";
 }
 
 void LiveRun::reset() {
-  if (nav_) {
+  if (task_) {
     rng_ = Rng(options_.seed, 0);
-    nav_->reset(rng_);
+    task_->reset(rng_);
     phase_ = 0;
   } else {
     sim_->reset();
@@ -86,16 +97,18 @@ void LiveRun::record() {
 }
 
 void LiveRun::physics_step() {
-  if (nav_) {
+  if (task_) {
     if (phase_ == 0) {
-      nav_->observe(obs_.data());
+      task_->observe(obs_.data());
       std::fill(action_.begin(), action_.end(), 0.0);
       if (policy_) policy_(obs_.data(), action_.data());
-      nav_->begin_step(action_.data());
+      phased_->begin_step(action_.data());
     }
-    nav_->advance();
-    if (++phase_ == nav_->steps_per_control()) {
-      nav_->finish_step(rng_);  // rewards and the episode limit do not matter here
+    phased_->advance();
+    if (++phase_ == phased_->steps_per_control()) {
+      // Rewards and the episode limit do not matter here; a delivered
+      // object stays where it is while the robot goes on.
+      phased_->finish_step(rng_);
       phase_ = 0;
     }
     return;

@@ -6,9 +6,10 @@
 //
 // What moves the joints depends on the project's task: an open-loop gait is
 // followed; point navigation runs the task (paper Sec. 7: targets drawn from
-// options.seed, regenerated on arrival, no episode limit) with a policy's
-// action rule, or with zero actions (joints held mid-range) when there is no
-// policy; any other task holds the rest angles.
+// options.seed, regenerated on arrival, no episode limit) and delivery runs
+// its task (the object placed from options.seed), each with a policy's action
+// rule, or with zero actions (joints held mid-range) when there is no policy;
+// any other task holds the rest angles.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +21,7 @@
 #include "engine/learn/evaluate.h"
 #include "engine/model/link_pose.h"
 #include "engine/sim/simulator.h"
+#include "engine/task/delivery.h"
 #include "engine/task/point_navigation.h"
 
 namespace squama {
@@ -46,13 +48,13 @@ struct LiveRunOptions {
   double frame_dt = 1.0 / 30.0;  // s of wall time per frame
   double speed = 1.0;            // simulated seconds per wall second
   size_t history_frames = 4000;  // oldest frames are dropped beyond this
-  std::uint64_t seed = 1;        // point navigation: target placement
+  std::uint64_t seed = 1;        // point navigation: target placement; delivery: the object's
 };
 
 class LiveRun {
  public:
   // `model` must outlive the run. Starts paused at t = 0 with one frame.
-  // `policy` (point navigation only; ignored otherwise) maps the task's
+  // `policy` (point navigation and delivery; ignored otherwise) maps the task's
   // observation to actions; null means zero actions.
   explicit LiveRun(const SimModel& model, LiveRunOptions options = {}, ActionRule policy = nullptr);
 
@@ -95,14 +97,16 @@ class LiveRun {
   double sim_time() const { return sim().time(); }
 
  private:
-  const Simulator& sim() const { return nav_ ? nav_->simulator() : *sim_; }
+  const Simulator& sim() const { return phased_ ? phased_->simulator() : *sim_; }
   void simulate(double seconds);
   void physics_step();
   void record();
 
   LiveRunOptions options_;
   std::unique_ptr<Simulator> sim_;       // open loop / rest angles
-  std::unique_ptr<PointNavigation> nav_;  // point navigation (owns its simulator)
+  std::unique_ptr<Environment> task_;    // a policy task (owns its simulator)
+  PhasedTask* phased_ = nullptr;          // task_ stepped in phases
+  PointNavigation* nav_ = nullptr;        // task_ when it is point navigation (its target)
   ActionRule policy_;
   Rng rng_;
   int phase_ = 0;  // physics steps into the current control step

@@ -93,18 +93,9 @@ void Delivery::observe(double* obs) const {
   obs[k++] = zone.y;
 }
 
-StepResult Delivery::step(const double* action, Rng& /*rng*/) {
-  const Project& p = sim_.model().project();
-  const DeliverySettings& d = p.task.delivery;
-  apply_action(action);
+StepResult Delivery::finish_step(Rng& /*rng*/) {
+  const DeliverySettings& d = sim_.model().project().task.delivery;
   StepResult r;
-  try {
-    sim_.run(sim_.model().steps_per_control());
-  } catch (const SimulationDiverged&) {
-    diverged_ = true;
-    r.terminated = true;
-    return r;
-  }
   end_control_step();
   const Vec2 obj = object_position();
   const double to_object = norm(obj - head()), to_zone = norm(obj - zone_);

@@ -37,7 +37,7 @@ class Delivery final : public RobotTask<Environment> {
   int observation_size() const override { return 2 * links_ + 2 * joints_ + 6; }
   void reset(Rng& rng) override;
   void observe(double* obs) const override;
-  StepResult step(const double* action, Rng& rng) override;
+  StepResult finish_step(Rng& rng) override;
   EpisodeMetrics metrics() const override;
   TaskSummary summarize(const std::vector<EpisodeMetrics>& episodes,
                         const std::vector<double>& returns) const override;
@@ -48,6 +48,7 @@ class Delivery final : public RobotTask<Environment> {
 
  private:
   bool object_clear() const;  // the object touches no link or wall at the current state
+  void diverged() override { diverged_ = true; }
 
   CollisionWorld world_;
   int object_ = 0;

@@ -66,10 +66,6 @@ void PointNavigation::action_to_targets(const double* action, std::vector<double
   joint_references(sim_.model().project(), action, targets);
 }
 
-void PointNavigation::begin_step(const double* action) {
-  apply_action(action);
-}
-
 StepResult PointNavigation::finish_step(Rng& rng) {
   StepResult r;
   end_control_step();
@@ -86,19 +82,6 @@ StepResult PointNavigation::finish_step(Rng& rng) {
   metrics_.seconds = sim_.time();
   r.truncated = out_of_time();
   return r;
-}
-
-StepResult PointNavigation::step(const double* action, Rng& rng) {
-  begin_step(action);
-  try {
-    sim_.run(steps_per_control());
-  } catch (const SimulationDiverged&) {
-    metrics_.diverged = true;
-    StepResult r;
-    r.terminated = true;
-    return r;
-  }
-  return finish_step(rng);
 }
 
 }  // namespace squama

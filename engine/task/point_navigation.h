@@ -35,14 +35,7 @@ class PointNavigation final : public RobotTask<NavigationEnvironment> {
   int observation_size() const override { return 2 * links_ + 2 * joints_ + 2; }
   void reset(Rng& rng) override;
   void observe(double* obs) const override;
-  StepResult step(const double* action, Rng& rng) override;
-
-  // step() in three phases, for a viewer that draws every physics step:
-  // begin_step(action), advance() steps_per_control() times (it throws
-  // SimulationDiverged), then finish_step(rng). step() is exactly this.
-  void begin_step(const double* action);
-  void advance() { sim_.step(); }
-  StepResult finish_step(Rng& rng);
+  StepResult finish_step(Rng& rng) override;
 
   // Follows `waypoints` (world, m) in order from the next reset instead of
   // drawing random targets: each arrival moves the target to the next one;
@@ -59,6 +52,7 @@ class PointNavigation final : public RobotTask<NavigationEnvironment> {
 
  private:
   void new_target(Rng& rng);
+  void diverged() override { metrics_.diverged = true; }
 
   double target_distance_ = 0.3, arrival_radius_ = 0.05, bonus_ = 1.0;
   Vec2 target_;

@@ -3,6 +3,11 @@
 // the robot's observation blocks and the action-to-reference map
 // (robot_io.h), and the joint angles kept for the joint-rate observation.
 // `Base` is the task family's interface (Environment, NavigationEnvironment).
+//
+// step() runs in three phases, for a viewer that draws every physics step
+// (LiveRun): begin_step(action), advance() steps_per_control() times (it
+// throws SimulationDiverged), then finish_step(rng); step() is exactly this,
+// with a diverged simulation ending the episode (terminated, no reward).
 #pragma once
 
 #include <algorithm>
@@ -11,14 +16,26 @@
 #include <vector>
 
 #include "engine/sim/simulator.h"
+#include "engine/task/environment.h"
 #include "engine/task/robot_io.h"
 #include "engine/util/check.h"
 #include "engine/util/vec2.h"
 
 namespace squama {
 
+// The phases of a robot task's control step, whatever the task.
+class PhasedTask {
+ public:
+  virtual ~PhasedTask() = default;
+  virtual void begin_step(const double* action) = 0;
+  virtual void advance() = 0;
+  virtual StepResult finish_step(Rng& rng) = 0;
+  virtual int steps_per_control() const = 0;
+  virtual const Simulator& simulator() const = 0;
+};
+
 template <class Base>
-class RobotTask : public Base {
+class RobotTask : public Base, public PhasedTask {
  public:
   int action_size() const override { return joints_; }
   int design_inputs() const override { return 2 * links_; }
@@ -30,8 +47,22 @@ class RobotTask : public Base {
     return true;
   }
 
-  const Simulator& simulator() const { return sim_; }
-  int steps_per_control() const { return sim_.model().steps_per_control(); }
+  const Simulator& simulator() const override { return sim_; }
+  int steps_per_control() const override { return sim_.model().steps_per_control(); }
+  void begin_step(const double* action) override { apply_action(action); }
+  void advance() override { sim_.step(); }
+  StepResult step(const double* action, Rng& rng) override {
+    begin_step(action);
+    try {
+      sim_.run(steps_per_control());
+    } catch (const SimulationDiverged&) {
+      diverged();
+      StepResult r;
+      r.terminated = true;
+      return r;
+    }
+    return finish_step(rng);
+  }
   // The head link's centre [m, world].
   Vec2 head() const {
     sim_.link_poses(poses_);
@@ -76,6 +107,8 @@ class RobotTask : public Base {
     sim_.joint_angles(q_);
   }
   bool out_of_time() const { return steps_ >= max_steps_; }
+  // The simulation diverged during this control step: the task notes it.
+  virtual void diverged() = 0;
 
   std::shared_ptr<const SimModel> owned_;
   Simulator sim_;

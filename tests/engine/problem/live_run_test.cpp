@@ -187,3 +187,39 @@ TEST_CASE("live run: open-loop gaits are labelled and draw no target") {
   CHECK(live.current().bodies[0].p[2] == Approx(0.5 * rearward().links[0].height));
   CHECK(live.current().bodies[0].p[0] == live.current().links[0].x);
 }
+
+TEST_CASE("live run: delivery plays the task exactly as the environment steps it, the object where the task put it") {
+  const Project p = test::shipped_project("robot_s_push_cube.toml");
+  SimModel model(p, library());
+  Delivery env(model, p.design.orientation);
+  const int na = env.action_size();
+  // A fixed wiggle: every joint driven by the sign of the object's bearing.
+  ActionRule rule = [na, links = model.link_count(), joints = model.joint_count()](const double* obs, double* a) {
+    const double bearing = obs[2 * links + 2 * joints + 1];
+    for (int j = 0; j < na; ++j) a[j] = (j % 2 ? -1.0 : 1.0) * (bearing > 0 ? 0.8 : -0.8);
+  };
+  LiveRunOptions options;
+  options.seed = 5;
+  LiveRun live(model, options, rule);
+  REQUIRE(std::string(live.controller()) == "policy");
+  const int control_steps = 6;
+  live.simulate_to(control_steps * env.control_period());
+
+  SimModel model2(p, library());
+  Delivery direct(model2, p.design.orientation);
+  Rng rng(5, 0);
+  direct.reset(rng);
+  REQUIRE(live.frame(0).objects.size() == 1);
+  CHECK(live.frame(0).objects[0].origin() == direct.object_position());  // the same seeded place
+  std::vector<double> obs(direct.observation_size()), action(na);
+  for (int k = 0; k < control_steps; ++k) {
+    direct.observe(obs.data());
+    rule(obs.data(), action.data());
+    direct.step(action.data(), rng);
+  }
+  std::vector<LinkPose> poses;
+  direct.simulator().link_poses(poses);
+  CHECK(live.current().links[0] == poses[0]);
+  CHECK(live.current().objects[0].origin() == direct.object_position());
+  CHECK(live.current().targets.empty());  // the zone is drawn from the project, not as a target
+}
