@@ -122,6 +122,24 @@ void steer(const double* obs, double* action, int observations, int actions) {
 
 }  // namespace
 
+namespace {
+
+// `steps` control steps of `env` under `rule`, as training steps it; the link poses after.
+template <class Env>
+std::vector<LinkPose> run_direct(Env& env, const ActionRule& rule, int steps, Rng& rng) {
+  std::vector<double> obs(env.observation_size()), action(env.action_size());
+  for (int k = 0; k < steps; ++k) {
+    env.observe(obs.data());
+    rule(obs.data(), action.data());
+    env.step(action.data(), rng);
+  }
+  std::vector<LinkPose> poses;
+  env.simulator().link_poses(poses);
+  return poses;
+}
+
+}  // namespace
+
 TEST_CASE("live run: point navigation plays the task exactly as the environment steps it") {
   SimModel model(navigation(), library());
   PointNavigation env(model, navigation().design.orientation);
@@ -141,14 +159,7 @@ TEST_CASE("live run: point navigation plays the task exactly as the environment 
   REQUIRE(live.frame(0).targets.size() == 1);
   CHECK(live.frame(0).targets[0].x == direct.target().x);
   CHECK(live.frame(0).targets[0].y == direct.target().y);
-  std::vector<double> obs(no), action(na);
-  for (int k = 0; k < control_steps; ++k) {
-    direct.observe(obs.data());
-    rule(obs.data(), action.data());
-    direct.step(action.data(), rng);
-  }
-  std::vector<LinkPose> poses;
-  direct.simulator().link_poses(poses);
+  const std::vector<LinkPose> poses = run_direct(direct, rule, control_steps, rng);
   CHECK(live.current().links[0] == poses[0]);
   CHECK(live.current().links[2] == poses[2]);
   CHECK(live.current().targets[0].x == direct.target().x);
@@ -211,14 +222,7 @@ TEST_CASE("live run: delivery plays the task exactly as the environment steps it
   direct.reset(rng);
   REQUIRE(live.frame(0).objects.size() == 1);
   CHECK(live.frame(0).objects[0].origin() == direct.object_position());  // the same seeded place
-  std::vector<double> obs(direct.observation_size()), action(na);
-  for (int k = 0; k < control_steps; ++k) {
-    direct.observe(obs.data());
-    rule(obs.data(), action.data());
-    direct.step(action.data(), rng);
-  }
-  std::vector<LinkPose> poses;
-  direct.simulator().link_poses(poses);
+  const std::vector<LinkPose> poses = run_direct(direct, rule, control_steps, rng);
   CHECK(live.current().links[0] == poses[0]);
   CHECK(live.current().objects[0].origin() == direct.object_position());
   CHECK(live.current().targets.empty());  // the zone is drawn from the project, not as a target
