@@ -21,7 +21,7 @@ void add_fabricate_command(CLI::App& app) {
     std::vector<double> bed_mm{220.0, 220.0};
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("fabricate", "Chassis, scale parts, assembly and bill of materials");
+  CLI::App* cmd = app.add_subcommand("fabricate", "Chassis, scale parts, print plates, assembly and bill of materials");
   cmd->add_option("project", opt->project, "Project TOML file");
   cmd->add_option("--design", opt->design, "Design JSON {\"orientation_deg\": [...]} (default: the project's [design])");
   cmd->add_option("--out", opt->out, "Output directory")

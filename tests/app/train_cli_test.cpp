@@ -79,7 +79,7 @@ TEST_CASE(
                         " --view simulation --time 1 --policy " + shell_arg(out / "policy.json") +
                         " --out " + shell_arg(out / "bad.png"));
   CHECK(bad.exit_code == 2);
-  CHECK(bad.output.find("no point_navigation task") != std::string::npos);
+  CHECK(bad.output.find("no point_navigation or delivery task to run a policy on") != std::string::npos);
   CHECK_FALSE(fs::exists(out / "bad.png"));
 }
 
