@@ -75,7 +75,9 @@ struct DesignLoopSettings {
 class DesignLoop {
  public:
   // With resume, reads DIR/checkpoint.json (UserError naming the file and field).
+  // The loop keeps a reference to `project`, which must outlive it.
   DesignLoop(const Project& project, DesignLoopSettings settings);
+  DesignLoop(Project&& project, DesignLoopSettings settings) = delete;  // would dangle
 
   // Resume: how many evaluations are recorded, and the caller's payload
   // (null when not resuming).

@@ -138,7 +138,8 @@ TEST_CASE("design loop: co-design runs a task that is not navigation, with its o
 }
 
 TEST_CASE("design loop: a refreshed score replaces the older one, so the incumbent can change") {
-  DesignLoop loop(one_link(), loop_settings("loop_refresh", 3));
+  const Project p = one_link();  // the loop keeps a reference
+  DesignLoop loop(p, loop_settings("loop_refresh", 3));
   loop.add(scored(0.0, 5.0));
   loop.add(scored(1.0, 4.0));
   CHECK(loop.best() == 0);
@@ -153,7 +154,8 @@ TEST_CASE("design loop: a refreshed score replaces the older one, so the incumbe
 }
 
 TEST_CASE("design loop: a diverged design has no score and is never the incumbent") {
-  DesignLoop loop(one_link(), loop_settings("loop_diverged", 2));
+  const Project p = one_link();
+  DesignLoop loop(p, loop_settings("loop_diverged", 2));
   DesignRecord bad = scored(0.0, std::nan(""));
   bad.diverged = true;
   loop.add(bad);
@@ -165,13 +167,14 @@ TEST_CASE("design loop: a diverged design has no score and is never the incumben
 
 TEST_CASE("design loop: a resume must match the identity and the recorded designs, with located errors") {
   DesignLoopSettings s = loop_settings("loop_resume", 3);
+  const Project p = one_link();
   {
-    DesignLoop loop(one_link(), s);
+    DesignLoop loop(p, s);
     loop.add(scored(0.5, 1.0));
     loop.write({{"extra", 7}});
   }
   s.resume = true;
-  DesignLoop resumed(one_link(), s);
+  DesignLoop resumed(p, s);
   CHECK(resumed.recorded() == 1);
   CHECK(resumed.payload()["extra"] == 7);
   REQUIRE(resumed.replay(0, {0.5}));
@@ -181,14 +184,14 @@ TEST_CASE("design loop: a resume must match the identity and the recorded design
 
   DesignLoopSettings other = s;
   other.identity["seed"] = 2;
-  CHECK_THROWS_WITH(DesignLoop(one_link(), other), Catch::Contains("checkpoint.json: seed: the checkpoint has 1, this run 2"));
+  CHECK_THROWS_WITH(DesignLoop(p, other), Catch::Contains("checkpoint.json: seed: the checkpoint has 1, this run 2"));
 
   const fs::path file = fs::path(s.out_dir) / "checkpoint.json";
   nlohmann::json j = nlohmann::json::parse(read_file(file));
   j["records"][0]["control_steps"] = "many";
   write_file_atomic(file, j.dump());
-  CHECK_THROWS_AS(DesignLoop(one_link(), s), UserError);
-  CHECK_THROWS_WITH(DesignLoop(one_link(), s), Catch::Contains("records[0].control_steps: expected an integer"));
+  CHECK_THROWS_AS(DesignLoop(p, s), UserError);
+  CHECK_THROWS_WITH(DesignLoop(p, s), Catch::Contains("records[0].control_steps: expected an integer"));
 }
 
 TEST_CASE("design loop: a resumed record must carry the task's own metrics (fuzz finding: a renamed one was exit 1)") {
