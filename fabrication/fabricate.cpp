@@ -47,13 +47,16 @@ std::string file_stem(const std::string& name) {
 
 // A shipped part mesh (millimetres on disk) in metres, validated.
 TriMesh load_part_mesh(const fs::path& file, const std::string& source, const std::string& field) {
-  if (!fs::exists(file)) throw_user_error(source, 0, field, "mesh file " + file.string() + " does not exist");
+  if (!fs::exists(file))
+    throw_user_error(source, 0, field, "mesh file " + file.string() + " does not exist");
   std::vector<NamedMesh> meshes = read_mesh_file(file);
   if (meshes.size() != 1)
     throw_user_error(source, 0, field, file.string() + " must hold exactly one mesh");
   TriMesh m = scaled(meshes.front().mesh, 1e-3);
   const SolidCheck c = check_solid(m);
-  if (!c.ok()) throw_user_error(source, 0, field, file.string() + " is not a printable solid: " + c.problems());
+  if (!c.ok())
+    throw_user_error(source, 0, field,
+                     file.string() + " is not a printable solid: " + c.problems());
   return m;
 }
 
@@ -63,57 +66,70 @@ TriMesh load_part_mesh(const fs::path& file, const std::string& source, const st
 // every vertex inside the keyed slot outline of `lay` centred on the origin
 // (exact, the outline being convex), so the part drops into the slot from
 // above in the design orientation only.
-TriMesh load_scale_mesh(const ScaleType& scale, const ChassisLayout& lay, const ChassisParams& params) {
+TriMesh load_scale_mesh(const ScaleType& scale, const ChassisLayout& lay,
+                        const ChassisParams& params) {
   if (scale.mesh.empty())
-    throw_user_error(scale.source_file, 0, "mesh",
-                     "not set; fabrication needs the scale's printable mesh (a shape that makes its "
-                     "friction profile, meshes/README.md); no other type's mesh is substituted");
+    throw_user_error(
+        scale.source_file, 0, "mesh",
+        "not set; fabrication needs the scale's printable mesh (a shape that makes its "
+        "friction profile, meshes/README.md); no other type's mesh is substituted");
   TriMesh m = load_part_mesh(data_dir() / scale.mesh, scale.source_file, "mesh");
   const double f = params.scale_flange, eps = 1e-9;
   Box3 flange{{1e9, 1e9, 0}, {-1e9, -1e9, 0}}, above = flange;
   for (const Point3& p : m.vertices) {
     Box3& b = p[2] <= f + eps ? flange : above;
-    for (int c = 0; c < 2; ++c) b.min[c] = std::min(b.min[c], p[c]), b.max[c] = std::max(b.max[c], p[c]);
+    for (int c = 0; c < 2; ++c)
+      b.min[c] = std::min(b.min[c], p[c]), b.max[c] = std::max(b.max[c], p[c]);
   }
   const double tol = params.slot_clearance;
   if (above.max[0] - above.min[0] > scale.footprint_length_mm * 1e-3 + tol ||
       above.max[1] - above.min[1] > scale.footprint_width_mm * 1e-3 + tol)
-    throw_user_error(scale.source_file, 0, "mesh",
-                     fmt::format("{} is {:.1f} x {:.1f} mm above its flange, larger than footprint_mm [{}, {}]",
-                                 scale.mesh, (above.max[0] - above.min[0]) * 1e3,
-                                 (above.max[1] - above.min[1]) * 1e3, scale.footprint_length_mm,
-                                 scale.footprint_width_mm));
+    throw_user_error(
+        scale.source_file, 0, "mesh",
+        fmt::format("{} is {:.1f} x {:.1f} mm above its flange, larger than footprint_mm [{}, {}]",
+                    scale.mesh, (above.max[0] - above.min[0]) * 1e3,
+                    (above.max[1] - above.min[1]) * 1e3, scale.footprint_length_mm,
+                    scale.footprint_width_mm));
   const double reach = 0.5e-3;  // the least bearing beyond the slot wall
   const double hx = 0.5 * lay.slot_length + reach, hy = 0.5 * lay.slot_width + reach;
   if (!(flange.min[0] <= -hx && flange.max[0] >= hx && flange.min[1] <= -hy && flange.max[1] >= hy))
-    throw_user_error(scale.source_file, 0, "mesh",
-                     fmt::format("{} has no flange to hold it in its slot: its part from z = 0 to {:.1f} mm "
-                                 "must reach {:.1f} mm beyond the {:.1f} x {:.1f} mm slot on every side, so "
-                                 "the ground cannot push the scale through (see meshes/README.md)",
-                                 scale.mesh, f * 1e3, reach * 1e3, lay.slot_length * 1e3, lay.slot_width * 1e3));
+    throw_user_error(
+        scale.source_file, 0, "mesh",
+        fmt::format("{} has no flange to hold it in its slot: its part from z = 0 to {:.1f} mm "
+                    "must reach {:.1f} mm beyond the {:.1f} x {:.1f} mm slot on every side, so "
+                    "the ground cannot push the scale through (see meshes/README.md)",
+                    scale.mesh, f * 1e3, reach * 1e3, lay.slot_length * 1e3, lay.slot_width * 1e3));
   const double fx = scale.footprint_length_mm * 1e-3 + 2 * params.scale_flange_overhang + tol,
                fy = scale.footprint_width_mm * 1e-3 + 2 * params.scale_flange_overhang + tol;
   if (flange.max[0] - flange.min[0] > fx || flange.max[1] - flange.min[1] > fy)
-    throw_user_error(scale.source_file, 0, "mesh",
-                     fmt::format("{}: its flange is {:.1f} x {:.1f} mm, wider than the footprint plus {:.1f} mm "
-                                 "per side: neighbouring flanges would overlap",
-                                 scale.mesh, (flange.max[0] - flange.min[0]) * 1e3,
-                                 (flange.max[1] - flange.min[1]) * 1e3, params.scale_flange_overhang * 1e3));
+    throw_user_error(
+        scale.source_file, 0, "mesh",
+        fmt::format("{}: its flange is {:.1f} x {:.1f} mm, wider than the footprint plus {:.1f} mm "
+                    "per side: neighbouring flanges would overlap",
+                    scale.mesh, (flange.max[0] - flange.min[0]) * 1e3,
+                    (flange.max[1] - flange.min[1]) * 1e3, params.scale_flange_overhang * 1e3));
   const std::vector<Vec2> slot = keyed_outline(lay.slot_length, lay.slot_width, lay.slot_chamfer);
   for (const Point3& p : m.vertices)
     if (p[2] > f + eps && !inside_convex(slot, {p[0], p[1]}, 1e-9))
-      throw_user_error(scale.source_file, 0, "mesh",
-                       fmt::format("{}: the plug does not fit the keyed slot: its point ({:.2f}, {:.2f}, "
-                                   "{:.2f}) mm is outside the footprint with both +x corners chamfered "
-                                   "by {:.1f} mm (see meshes/README.md)",
-                                   scale.mesh, p[0] * 1e3, p[1] * 1e3, p[2] * 1e3, params.key_chamfer * 1e3));
+      throw_user_error(
+          scale.source_file, 0, "mesh",
+          fmt::format("{}: the plug does not fit the keyed slot: its point ({:.2f}, {:.2f}, "
+                      "{:.2f}) mm is outside the footprint with both +x corners chamfered "
+                      "by {:.1f} mm (see meshes/README.md)",
+                      scale.mesh, p[0] * 1e3, p[1] * 1e3, p[2] * 1e3, params.key_chamfer * 1e3));
   return m;
 }
 
 BomPart part_entry(const std::string& name, const std::string& kind, const std::string& file,
                    int count, const TriMesh& mm) {
-  return {name, kind, file, count, projected_top_area(mm), signed_volume(mm),
-          static_cast<int>(mm.triangles.size()), ""};
+  return {name,
+          kind,
+          file,
+          count,
+          projected_top_area(mm),
+          signed_volume(mm),
+          static_cast<int>(mm.triangles.size()),
+          ""};
 }
 
 }  // namespace
@@ -131,7 +147,8 @@ FabricationResult fabricate(const Project& project, const ScaleLibrary& scales,
     const Clock::time_point t0 = Clock::now();
     const Link& link = project.links[i];
     const ScaleType& scale = scales.at(link.scale);
-    const ChassisLayout lay = layout_chassis(project, static_cast<int>(i), orientation[i], scale, params);
+    const ChassisLayout lay =
+        layout_chassis(project, static_cast<int>(i), orientation[i], scale, params);
     if (!scale_mesh.count(scale.id)) scale_mesh[scale.id] = load_scale_mesh(scale, lay, params);
     const TriMesh plate = chassis_plate_mesh(lay, params);
     const TriMesh mm = to_file_millimetres(plate);
@@ -155,6 +172,7 @@ FabricationResult fabricate(const Project& project, const ScaleLibrary& scales,
     link_scale.push_back(scale_mesh[scale.id]);
     r.timing.push_back({link.name, seconds_since(t0)});
   }
+  std::map<std::string, TriMesh> scale_mm;  // by scale id, as written
   for (const auto& [id, mesh] : scale_mesh) {
     int count = 0;
     for (size_t i = 0; i < project.links.size(); ++i)
@@ -163,13 +181,17 @@ FabricationResult fabricate(const Project& project, const ScaleLibrary& scales,
     require_solid(mm, "scale part '" + id + "'");
     const std::string file = "stl/" + file_stem(id) + ".stl";
     if (!stems.insert(file_stem(id)).second)
-      throw_user_error(scales.at(id).source_file, 0, "id", "file name " + file + " collides with a chassis file");
+      throw_user_error(scales.at(id).source_file, 0, "id",
+                       "file name " + file + " collides with a chassis file");
     r.files.emplace_back(file, stl_binary_bytes({id, mm}));
     r.bom.parts.push_back(part_entry(id, "scale", file, count, mm));
-    r.bom.parts.back().material = scales.at(id).material.empty() ? "not given (scales/" + id + ".toml: material)"
-                                                                  : scales.at(id).material;
+    scale_mm[id] = mm;
+    r.bom.parts.back().material = scales.at(id).material.empty()
+                                      ? "not given (scales/" + id + ".toml: material)"
+                                      : scales.at(id).material;
   }
-  const TriMesh servo = load_part_mesh(data_dir() / "meshes" / "servo_lx16a.stl", "meshes/servo_lx16a.stl", "mesh");
+  const TriMesh servo =
+      load_part_mesh(data_dir() / "meshes" / "servo_lx16a.stl", "meshes/servo_lx16a.stl", "mesh");
   if (!project.joints.empty()) {
     BomPart part = part_entry("LX-16A servo", "servo", "", static_cast<int>(project.joints.size()),
                               to_file_millimetres(servo));
@@ -177,15 +199,17 @@ FabricationResult fabricate(const Project& project, const ScaleLibrary& scales,
     r.bom.parts.push_back(part);
   }
   for (const Joint& j : project.joints)
-    r.bom.servos.push_back({j.name, project.links[j.parent].name, project.links[j.child].name, j.servo_id});
+    r.bom.servos.push_back(
+        {j.name, project.links[j.parent].name, project.links[j.child].name, j.servo_id});
 
-  r.assembly = assembly_meshes({&project, &r.layouts, &chassis_m, &link_scale, &servo, params.scale_flange});
+  r.assembly =
+      assembly_meshes({&project, &r.layouts, &chassis_m, &link_scale, &servo, params.scale_flange});
   for (const NamedMesh& m : r.assembly) require_solid(m.mesh, "assembly part '" + m.name + "'");
   std::vector<PrintedPart> printed;
   size_t chassis = 0;
   for (const BomPart& p : r.bom.parts) {
     if (p.kind == "chassis") printed.push_back({p.name, r.chassis_mm[chassis++], 1});
-    if (p.kind == "scale") printed.push_back({p.name, to_file_millimetres(scale_mesh.at(p.name)), p.count});
+    if (p.kind == "scale") printed.push_back({p.name, scale_mm.at(p.name), p.count});
   }
   const std::vector<PrintPlate> plates =
       arrange_plates(printed, params.bed_x * 1e3, params.bed_y * 1e3, params.bed_gap * 1e3);
@@ -202,7 +226,8 @@ FabricationResult fabricate(const Project& project, const ScaleLibrary& scales,
     r.bom.plates.push_back(std::move(entry));
   }
   std::vector<ThreeMfPart> objects;
-  for (const NamedMesh& m : r.assembly) objects.push_back({m.name, m.mesh, !is_bought_part(m.name)});
+  for (const NamedMesh& m : r.assembly)
+    objects.push_back({m.name, m.mesh, !is_bought_part(m.name)});
   r.files.emplace_back("assembly.3mf", three_mf_bytes(objects));
   r.files.emplace_back("bom.json", bom_json(r.bom));
   r.files.emplace_back("bom.md", bom_markdown(r.bom));
@@ -214,7 +239,8 @@ void write_fabrication(const FabricationResult& result, const fs::path& out) {
   std::error_code ec;
   const bool fresh = !fs::exists(out, ec) || (fs::is_directory(out, ec) && fs::is_empty(out, ec));
   if (!fresh) {
-    if (!fs::is_directory(out, ec)) throw UserError(out.string() + ": exists and is not a directory");
+    if (!fs::is_directory(out, ec))
+      throw UserError(out.string() + ": exists and is not a directory");
     for (const auto& [rel, bytes] : result.files) write_file_atomic(out / rel, bytes);
     return;
   }

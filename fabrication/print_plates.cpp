@@ -15,6 +15,7 @@ struct Piece {
   std::string name;
   TriMesh mesh;  // turned if needed, bounding box at the origin corner
   int source = 0;
+  Box3 box;  // the mesh's, from the origin
 };
 
 // The mesh with its bounding box's minimum corner at the origin.
@@ -48,12 +49,11 @@ std::vector<PrintPlate> arrange_plates(const std::vector<PrintedPart>& parts, do
                       p.name, size_x, size_y, bed_x_mm, bed_y_mm, gap_mm));
     for (int k = 1; k <= p.count; ++k)
       pieces.push_back(
-          {p.count > 1 ? fmt::format("{}_{}", p.name, k) : p.name, m, static_cast<int>(i)});
+          {p.count > 1 ? fmt::format("{}_{}", p.name, k) : p.name, m, static_cast<int>(i), b});
   }
-  // Deepest first, then by name: rows fill with similar parts, deterministically.
+  // Deepest first, ties in input order: rows fill with similar parts, deterministically.
   std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) {
-    const double da = bounding_box(a.mesh).max[1], db = bounding_box(b.mesh).max[1];
-    return da > db + 1e-9;
+    return a.box.max[1] > b.box.max[1] + 1e-9;
   });
   std::vector<PrintPlate> plates;
   double x = 0.0, y = 0.0, row_depth = 0.0;
@@ -63,7 +63,7 @@ std::vector<PrintPlate> arrange_plates(const std::vector<PrintedPart>& parts, do
   };
   new_plate();
   for (Piece& p : pieces) {
-    const Box3 b = bounding_box(p.mesh);
+    const Box3& b = p.box;
     if (x > 0.0 && x + b.max[0] > usable_x + 1e-9) {  // next row
       y += row_depth + gap_mm;
       x = row_depth = 0.0;
