@@ -193,6 +193,14 @@ std::vector<Vec2> body_cavity(const LinkPlan& lp, const RobotPlan& rp, const Cha
 
 RobotPlan plan_robot(const Project& p, const ChassisParams& c) {
   RobotPlan rp;
+  // The printed stack puts every link flat on the ground, servo beside servo:
+  // a hinge with a height (a board hung under a body on a leg) has no printed
+  // parts yet.
+  for (const Joint& j : p.joints)
+    if (j.parent_anchor_z != 0.0 || j.child_anchor_z != 0.0)
+      throw_user_error(p.source_file, j.line, "joint '" + j.name + "'." + (j.parent_anchor_z != 0.0 ? "parent_anchor" : "child_anchor"),
+                       "fabricate prints links that lie side by side on the ground; a hinge with a height (the "
+                       "anchor's third value) has no printed leg or bracket yet");
   for (int j = 0; j < static_cast<int>(p.joints.size()); ++j)
     rp.joints.push_back(plan_joint(p, j, c));
   rp.links.resize(p.links.size());

@@ -82,6 +82,21 @@ std::vector<EditorField> task_field_list(Project& p) {
       add("completion bonus", K::number, &d.completion_bonus);
       break;
     }
+    case TaskType::ski: {
+      SkiSettings& k = t.ski;
+      add("episode s", K::number, &t.episode_seconds);
+      f.push_back({"target m (head frame)", K::vec2, nullptr, &k.target});
+      add("stop radius m", K::number, &k.stop_radius);
+      add("stop speed m/s", K::number, &k.stop_speed);
+      add("brake radius m", K::number, &k.brake_radius);
+      add("progress weight", K::number, &k.progress_weight);
+      add("speed weight", K::number, &k.speed_weight);
+      add("overshoot weight", K::number, &k.overshoot_weight);
+      add("stop bonus", K::number, &k.stop_bonus);
+      add("fall penalty", K::number, &k.fall_penalty);
+      add("fall tilt deg", K::degrees, &k.fall_tilt);
+      break;
+    }
     case TaskType::none:
       break;
   }

@@ -39,6 +39,11 @@ DeployBundle make_deploy_bundle(const Project& p, const DeployOptions& o) {
     in.schedule = make_gait_schedule(p, in.servos, o.rate_hz);
     b.files.emplace_back("schedule.csv", schedule_csv(*in.schedule, in.servos));
   } else {
+    if (p.task.type == TaskType::ski)
+      throw UserError(fmt::format(
+          "{}: --policy: a ski policy observes its velocity, tilt and the target, which run.py cannot "
+          "measure (it reads servos only); deploy point-navigation or open-loop projects",
+          p.source_file));
     if (p.task.type == TaskType::delivery)
       throw UserError(fmt::format(
           "{}: --policy: a delivery policy observes the object and the zone, which run.py cannot "

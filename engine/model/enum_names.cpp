@@ -5,7 +5,7 @@ namespace squama {
 const NameTable<TaskType>& task_type_names() {
   static const NameTable<TaskType> t = {
       {TaskType::none, "none"}, {TaskType::open_loop, "open_loop"}, {TaskType::point_navigation, "point_navigation"},
-      {TaskType::delivery, "delivery"}};
+      {TaskType::delivery, "delivery"}, {TaskType::ski, "ski"}};
   return t;
 }
 

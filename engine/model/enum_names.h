@@ -15,7 +15,7 @@ namespace squama {
 template <class E>
 using NameTable = std::vector<std::pair<E, const char*>>;
 
-const NameTable<TaskType>& task_type_names();    // none, open_loop, point_navigation, delivery
+const NameTable<TaskType>& task_type_names();    // none, open_loop, point_navigation, delivery, ski
 const NameTable<Wave>& wave_names();             // square, sine
 const NameTable<TargetPattern>& target_pattern_names();  // random, line
 const NameTable<Objective>& objective_names();   // forward_distance, turning, rotation, displacement

@@ -46,6 +46,11 @@ struct Joint {
   double torque_limit = 1.67;  // N*m (LX-16A stall ~17 kg*cm)
   double max_speed = 5.24;     // rad/s (LX-16A ~0.2 s / 60 deg)
   int line = 0;
+  // m: the hinge's height in each link's frame (the third value of the
+  // anchors; contact mode only). A child hung below its parent on a leg has
+  // parent_anchor_z < 0: the ski robot's boards under its body.
+  double parent_anchor_z = 0.0;
+  double child_anchor_z = 0.0;
 
   SQUAMA_DEFAULT_EQUALITY(Joint);
 };
@@ -116,7 +121,7 @@ struct GaitWave {
   SQUAMA_DEFAULT_EQUALITY(GaitWave);
 };
 
-enum class TaskType { none, open_loop, point_navigation, delivery };
+enum class TaskType { none, open_loop, point_navigation, delivery, ski };
 // Point navigation's targets: each one body length (target_distance) from
 // wherever the head arrives, in a uniformly random direction; or fixed
 // points along a straight line from the head's start (paper Sec. 8.2, point
@@ -142,9 +147,35 @@ struct DeliverySettings {
   SQUAMA_DEFAULT_EQUALITY(DeliverySettings);
 };
 
+// Skiing (paper Sec. 8.1, Fig. 1), contact mode on a [terrain]: the robot
+// starts at rest and must reach `target` (in the frame of the head link's
+// initial pose, x ahead) and stop there. Reward per control step, distances
+// over the body length L, speed v of the head link [m/s]:
+//   progress_weight (d before - d after) / L
+//   - speed_weight (v / L) dt            while d < brake_radius
+//   - overshoot_weight (o after - o before) / L, o = the distance past the
+//     target line (through the target, across the start-target direction)
+//   + stop_bonus once d < stop_radius and v < stop_speed (the episode ends)
+//   - fall_penalty on a fall (the episode ends): the head's tilt from the
+//     terrain normal under it beyond fall_tilt, or the head touching the terrain.
+struct SkiSettings {
+  Vec2 target{1.5, 0.0};        // m
+  double stop_radius = 0.15;    // m
+  double stop_speed = 0.05;     // m/s
+  double brake_radius = 0.5;    // m
+  double progress_weight = 1.0;
+  double speed_weight = 0.5;
+  double overshoot_weight = 2.0;
+  double stop_bonus = 5.0;
+  double fall_penalty = 2.0;
+  double fall_tilt = 0.6981317007977318;  // rad (40 deg)
+
+  SQUAMA_DEFAULT_EQUALITY(SkiSettings);
+};
+
 // Tasks a closed-loop policy is trained on (train, eval, codesign).
 inline bool is_policy_task(TaskType t) {
-  return t == TaskType::point_navigation || t == TaskType::delivery;
+  return t == TaskType::point_navigation || t == TaskType::delivery || t == TaskType::ski;
 }
 
 struct Task {
@@ -162,6 +193,8 @@ struct Task {
   double line_angle = 0.0;  // rad, the line's direction from the initial heading
   // delivery (episode_seconds as above)
   DeliverySettings delivery;
+  // ski (episode_seconds as above)
+  SkiSettings ski;
 
   SQUAMA_DEFAULT_EQUALITY(Task);
 };

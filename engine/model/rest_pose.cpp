@@ -1,5 +1,8 @@
 #include "engine/model/rest_pose.h"
 
+#include <algorithm>
+#include <limits>
+
 namespace squama {
 
 const BodyInitial& initial_for_body(const Project& p, const Topology& t, int body) {
@@ -44,5 +47,22 @@ std::vector<LinkPose> rest_poses(const Project& p, const Topology& t) {
 }
 
 std::vector<LinkPose> rest_poses(const Project& p) { return rest_poses(p, build_topology(p)); }
+
+std::vector<double> rest_heights(const Project& p, const Topology& t) {
+  std::vector<double> z(p.links.size(), 0.0);
+  for (int link : t.order) {
+    const int j = t.parent_joint[link];
+    if (j >= 0) z[link] = z[p.joints[j].parent] + p.joints[j].parent_anchor_z - p.joints[j].child_anchor_z;
+  }
+  return z;
+}
+
+double root_height_above_ground(const Project& p, const Topology& t, int body) {
+  const std::vector<double> z = rest_heights(p, t);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < p.links.size(); ++i)
+    if (t.body_of_link[i] == body) lowest = std::min(lowest, z[i] - 0.5 * p.links[i].height);
+  return -lowest;
+}
 
 }  // namespace squama

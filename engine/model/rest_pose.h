@@ -19,4 +19,12 @@ const BodyInitial& initial_for_body(const Project& project, const Topology& topo
 std::vector<LinkPose> rest_poses(const Project& project, const Topology& topology);
 std::vector<LinkPose> rest_poses(const Project& project);
 
+// Each link origin's height [m] above its body's root origin, from the hinge
+// heights (the anchors' z); all 0 for a robot whose links lie side by side.
+std::vector<double> rest_heights(const Project& project, const Topology& topology);
+
+// How high [m] each body's root origin stands above the ground at rest: its
+// lowest link bottom (origin height - height / 2) on the ground.
+double root_height_above_ground(const Project& project, const Topology& topology, int body);
+
 }  // namespace squama

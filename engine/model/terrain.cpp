@@ -63,4 +63,15 @@ void terrain_normal(const TerrainSample& s, double n[3]) {
   n[2] = 1.0 / len;
 }
 
+std::array<double, 9> terrain_tilt(const Terrain& t, double x, double y) {
+  double n[3];
+  terrain_normal(sample_terrain(t, x, y), n);
+  // Rodrigues about k = z x n / |z x n| by the angle whose cosine is n_z:
+  // R = c I + s [k]x + (1 - c) k k^T, with s k = z x n = (-n_y, n_x, 0).
+  const double c = n[2], sx = -n[1], sy = n[0];
+  const double s2 = sx * sx + sy * sy;
+  const double f = s2 > 1e-24 ? (1.0 - c) / s2 : 0.0;  // (1 - c) / s^2, for k k^T from (s k)(s k)^T
+  return {c + f * sx * sx, f * sx * sy, sy, f * sx * sy, c + f * sy * sy, -sx, -sy, sx, c};
+}
+
 }  // namespace squama

@@ -4,6 +4,7 @@
 // which contact mode behaves exactly as without a [terrain] section.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -47,5 +48,9 @@ TerrainSample sample_terrain(const Terrain& t, double x, double y);
 
 // The upward unit normal for a sample: (-dh/dx, -dh/dy, 1) normalized.
 void terrain_normal(const TerrainSample& s, double n[3]);
+
+// The rotation (row-major 3 x 3) turning +z onto the terrain normal at
+// (x, y) by the shortest arc: the tilt of a body resting there.
+std::array<double, 9> terrain_tilt(const Terrain& t, double x, double y);
 
 }  // namespace squama

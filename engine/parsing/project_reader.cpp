@@ -30,6 +30,22 @@ Vec2 read_vec2(TomlTable& t, const std::string& key, Vec2 fallback) {
   return {v[0], v[1]};
 }
 
+// [x, y] or [x, y, z] [m]; z (the hinge's height in the link frame) into `z`.
+Vec2 read_anchor(TomlTable& t, const std::string& key, Vec2 fallback, double& z) {
+  if (!t.has(key)) {
+    t.allow(key);
+    return fallback;
+  }
+  std::vector<double> v = t.numbers(key);
+  if (v.size() != 2 && v.size() != 3)
+    t.fail(key, fmt::format("needs [x, y] or [x, y, z] in metres (got {} numbers)", v.size()));
+  if (v.size() == 3) {
+    if (std::abs(v[2]) > 1.0) t.fail(key, fmt::format("height z must be within +-1 m (got {})", v[2]));
+    z = v[2];
+  }
+  return {v[0], v[1]};
+}
+
 std::vector<std::string> link_names(const Project& p) {
   std::vector<std::string> names;
   for (const auto& l : p.links) names.push_back(l.name);
@@ -99,8 +115,8 @@ void read_joints(TomlTable& root, Project& p) {
     j.child = find_link(t, "child", p);
     const Link& pl = p.links[j.parent];
     const Link& cl = p.links[j.child];
-    j.parent_anchor = read_vec2(t, "parent_anchor", {-0.5 * pl.length, 0.0});
-    j.child_anchor = read_vec2(t, "child_anchor", {0.5 * cl.length, 0.0});
+    j.parent_anchor = read_anchor(t, "parent_anchor", {-0.5 * pl.length, 0.0}, j.parent_anchor_z);
+    j.child_anchor = read_anchor(t, "child_anchor", {0.5 * cl.length, 0.0}, j.child_anchor_z);
     auto check_anchor = [&](const char* key, Vec2 a, const Link& l) {
       if (std::abs(a.x) > 0.5 * (l.length + l.width) + 1e-12 || std::abs(a.y) > l.width + 1e-12)
         t.fail(key, fmt::format("anchor [{}, {}] m lies outside link '{}' ({} x {} m, centred "
@@ -186,6 +202,16 @@ void read_simulation(TomlTable& root, Project& p, const ScaleLibrary& scales) {
   s.contact_sinkage = t->positive_or("contact_sinkage", s.contact_sinkage);
   s.contact_damping_ratio = t->positive_or("contact_damping_ratio", s.contact_damping_ratio);
   t->finish();
+}
+
+// A hinge height (an anchor's z) stacks links in 3D: contact mode only.
+void check_anchor_heights(const Project& p) {
+  if (p.sim.mode == SimMode::contact) return;
+  for (const Joint& j : p.joints)
+    if (j.parent_anchor_z != 0.0 || j.child_anchor_z != 0.0)
+      throw_user_error(p.source_file, j.line, "joint '" + j.name + "'." + (j.parent_anchor_z != 0.0 ? "parent_anchor" : "child_anchor"),
+                       "a hinge height (the anchor's third value) needs simulation.mode = \"contact\"; planar "
+                       "links all lie on the ground");
 }
 
 BodyInitial read_body_initial(TomlTable& t, const BodyInitial& fallback) {
@@ -302,6 +328,34 @@ void read_delivery(TomlTable& t, Project& p) {
   task.episode_seconds = t.positive_or("episode_seconds", task.episode_seconds);
 }
 
+void read_ski(TomlTable& t, Project& p) {
+  Task& task = p.task;
+  SkiSettings& k = task.ski;
+  if (p.sim.mode != SimMode::contact)
+    t.fail("type", "a ski task needs simulation.mode = \"contact\" (a 3D robot on the terrain)");
+  if (t.has("target")) {
+    std::vector<double> z = t.numbers_fixed("target", 2);
+    for (double v : z)
+      if (std::abs(v) > 1e4) t.fail("target", fmt::format("coordinates must be within +-1e4 m (got {})", v));
+    k.target = {z[0], z[1]};
+    if (norm(k.target) == 0.0) t.fail("target", "the target must not be the start");
+  } else {
+    t.allow("target");
+  }
+  k.stop_radius = t.positive_or("stop_radius", k.stop_radius);
+  k.stop_speed = t.positive_or("stop_speed", k.stop_speed);
+  k.brake_radius = t.positive_or("brake_radius", k.brake_radius);
+  k.progress_weight = t.non_negative_or("progress_weight", k.progress_weight);
+  k.speed_weight = t.non_negative_or("speed_weight", k.speed_weight);
+  k.overshoot_weight = t.non_negative_or("overshoot_weight", k.overshoot_weight);
+  k.stop_bonus = t.non_negative_or("stop_bonus", k.stop_bonus);
+  k.fall_penalty = t.non_negative_or("fall_penalty", k.fall_penalty);
+  const double tilt = t.positive_or("fall_tilt_deg", rad_to_deg(k.fall_tilt));
+  if (tilt >= 90) t.fail("fall_tilt_deg", fmt::format("must be below 90 (got {})", tilt));
+  k.fall_tilt = deg_to_rad(tilt);
+  task.episode_seconds = t.positive_or("episode_seconds", task.episode_seconds);
+}
+
 void read_task(TomlTable& root, Project& p) {
   auto t = root.subtable("task");
   if (!t) return;
@@ -348,6 +402,8 @@ void read_task(TomlTable& root, Project& p) {
       t->fail("line_angle_deg", "applies to targets = \"line\" only");
   } else if (task.type == TaskType::delivery) {
     read_delivery(*t, p);
+  } else if (task.type == TaskType::ski) {
+    read_ski(*t, p);
   }
   t->finish();
 }
@@ -437,6 +493,7 @@ Project read_project_text(const std::string& text, const std::string& file,
   read_joints(root, p);
   Topology topo = build_topology(p);
   read_simulation(root, p, scales);
+  check_anchor_heights(p);
   read_initial(root, p, topo);
   read_world(root, p);
   read_terrain(root, p);

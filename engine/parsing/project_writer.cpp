@@ -13,6 +13,12 @@ namespace squama {
 
 namespace {
 
+// [x, y], or [x, y, z] when the hinge has a height.
+std::string toml_anchor(Vec2 a, double z) {
+  if (z == 0.0) return toml_vec2(a);
+  return "[" + toml_number(a.x) + ", " + toml_number(a.y) + ", " + toml_number(z) + "]";
+}
+
 double to_rad(double deg) {
   return deg_to_rad(deg);
 }
@@ -67,8 +73,8 @@ void write_robot(Out& o, const Project& p) {
     o.str("name", j.name);
     o.str("parent", link_name(j.parent));
     o.str("child", link_name(j.child));
-    o.kv("parent_anchor", toml_vec2(j.parent_anchor));
-    o.kv("child_anchor", toml_vec2(j.child_anchor));
+    o.kv("parent_anchor", toml_anchor(j.parent_anchor, j.parent_anchor_z));
+    o.kv("child_anchor", toml_anchor(j.child_anchor, j.child_anchor_z));
     o.kv("rest_angle_deg", deg(j.rest_angle));
     o.kv("limits_deg", "[" + deg(j.lower) + ", " + deg(j.upper) + "]");
     o.integer("servo_id", j.servo_id);
@@ -243,6 +249,19 @@ void write_task(Out& o, const Project& p) {
     o.num("approach_weight", d.approach_weight);
     o.num("delivery_weight", d.delivery_weight);
     o.num("completion_bonus", d.completion_bonus);
+  } else if (t.type == TaskType::ski) {
+    const SkiSettings& k = t.ski;
+    o.kv("target", toml_vec2(k.target));
+    o.num("stop_radius", k.stop_radius);
+    o.num("stop_speed", k.stop_speed);
+    o.num("brake_radius", k.brake_radius);
+    o.num("episode_seconds", t.episode_seconds);
+    o.num("progress_weight", k.progress_weight);
+    o.num("speed_weight", k.speed_weight);
+    o.num("overshoot_weight", k.overshoot_weight);
+    o.num("stop_bonus", k.stop_bonus);
+    o.num("fall_penalty", k.fall_penalty);
+    o.kv("fall_tilt_deg", deg(k.fall_tilt));
   }
 }
 

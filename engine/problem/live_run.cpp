@@ -17,6 +17,10 @@ LiveRun::LiveRun(const SimModel& model, LiveRunOptions options, ActionRule polic
       nav_ = nav.get();
       phased_ = nav.get();
       task_ = std::move(nav);
+    } else if (type == TaskType::ski) {
+      auto ski = std::make_unique<Ski>(model, design);
+      phased_ = ski.get();
+      task_ = std::move(ski);
     } else {
       auto delivery = std::make_unique<Delivery>(model, design);
       phased_ = delivery.get();

@@ -22,6 +22,7 @@
 #include "engine/model/link_pose.h"
 #include "engine/sim/simulator.h"
 #include "engine/task/delivery.h"
+#include "engine/task/ski.h"
 #include "engine/task/point_navigation.h"
 
 namespace squama {

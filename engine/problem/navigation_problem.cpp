@@ -26,6 +26,7 @@ std::unique_ptr<Environment> NavigationProblem::make_env(
     const std::vector<double>& orientation) const {
   auto own = std::make_shared<const SimModel>(project, scales);
   if (project.task.type == TaskType::delivery) return std::make_unique<Delivery>(*own, orientation, own);
+  if (project.task.type == TaskType::ski) return std::make_unique<Ski>(*own, orientation, own);
   return std::make_unique<PointNavigation>(*own, orientation, own);
 }
 
@@ -39,7 +40,7 @@ NavigationProblem load_navigation_problem(const std::string& project_file,
   Project project = read_project(project_file, scales);
   if (!is_policy_task(project.task.type))
     throw_user_error(project_file, 0, "task.type",
-                     "must be \"point_navigation\" or \"delivery\" to train or evaluate a policy");
+                     "must be \"point_navigation\", \"delivery\" or \"ski\" to train or evaluate a policy");
   if (!design_file.empty()) apply_design_file(design_file, project);
   return navigation_problem(std::move(project), scales);
 }
@@ -47,7 +48,7 @@ NavigationProblem load_navigation_problem(const std::string& project_file,
 NavigationProblem navigation_problem(Project project, const ScaleLibrary& scales) {
   if (!is_policy_task(project.task.type))
     throw_user_error(project.source_file, 0, "task.type",
-                     "must be \"point_navigation\" or \"delivery\" to train or evaluate a policy");
+                     "must be \"point_navigation\", \"delivery\" or \"ski\" to train or evaluate a policy");
   if (project.joints.empty())
     throw_user_error(project.source_file, 0, "joint", "a policy needs at least one joint");
   NavigationProblem p;
@@ -62,6 +63,8 @@ NavTrajectory nav_trajectory_header(const Project& project) {
   t.csv = project.task.type == TaskType::delivery
               ? "episode,step,t,head_x,head_y,head_theta,object_x,object_y,object_theta,zone_x,zone_y,"
                 "delivered"
+          : project.task.type == TaskType::ski
+              ? "episode,step,t,head_x,head_y,head_theta,head_z,tilt_deg,target_x,target_y,stopped,fallen"
               : "episode,step,t,head_x,head_y,head_theta,target_x,target_y,targets_reached";
   for (const Joint& j : project.joints) t.csv += "," + j.name + "_rad";
   t.csv += "\n";
@@ -80,6 +83,15 @@ void NavTrajectory::record(int episode, int step, const Environment& env) {
     csv += fmt::format("{},{},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}", episode, step,
                        d->simulator().time(), poses[0].x, poses[0].y, poses[0].theta, o.x, o.y, o.theta,
                        d->zone().x, d->zone().y, d->delivered() ? 1 : 0);
+  } else if (const auto* k = dynamic_cast<const Ski*>(&env)) {
+    std::vector<double> heights;
+    k->simulator().link_poses(poses);
+    k->simulator().link_heights(heights);
+    k->simulator().joint_angles(q);
+    csv += fmt::format("{},{},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.3f},{:.6f},{:.6f},{},{}", episode, step,
+                       k->simulator().time(), poses[0].x, poses[0].y, poses[0].theta, heights[0],
+                       k->tilt() * 180.0 / M_PI, k->target().x, k->target().y, k->stopped() ? 1 : 0,
+                       k->fallen() ? 1 : 0);
   } else {
     const auto& n = dynamic_cast<const PointNavigation&>(env);
     n.simulator().link_poses(poses);

@@ -16,6 +16,7 @@
 #include "engine/learn/policy_json.h"
 #include "engine/scale/scale_library.h"
 #include "engine/task/delivery.h"
+#include "engine/task/ski.h"
 #include "engine/task/point_navigation.h"
 
 namespace squama {

@@ -32,6 +32,7 @@ inline constexpr Color obstacle_outline{90, 80, 70, 255};
 inline constexpr Color object_fill{225, 185, 70, 255};
 inline constexpr Color object_outline{140, 100, 20, 255};
 inline constexpr Color route{150, 60, 170, 255};
+inline constexpr Color terrain{236, 240, 246, 255};  // snow
 
 // Distinct line colours for charts with several series.
 Color series(int i);

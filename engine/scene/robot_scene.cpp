@@ -59,6 +59,12 @@ Scene scene_from_poses(const Project& p, const std::vector<LinkPose>& poses,
     s.circles.push_back({zone, p.task.delivery.zone_radius, {0, 0, 0, 0}, palette::target, 2.0f});
     s.labels.push_back({zone, "zone", palette::target, Align::center, 13.0f});
   }
+  // A ski task's target and stop radius, placed from the head's initial pose.
+  if (p.task.type == TaskType::ski && !p.links.empty()) {
+    const Vec2 target = rest_poses(p)[0].to_world(p.task.ski.target);
+    s.circles.push_back({target, p.task.ski.stop_radius, {0, 0, 0, 0}, palette::target, 2.0f});
+    s.labels.push_back({target, "stop", palette::target, Align::center, 13.0f});
+  }
   const std::vector<WorldObject>& objects = p.world.objects;
   for (size_t k = 0; k < objects.size(); ++k) {
     const WorldObject& o = objects[k];

@@ -110,7 +110,7 @@ void update_planar_kinematics(const SimModel& model, SimState& s) {
   }
   for (int j = 0; j < model.joint_count(); ++j) {
     const SimTK::Transform& Xc = m.matter.getMobilizedBody(m.link_body[p.joints[j].child]).getBodyTransform(st);
-    SimTK::Vec3 a = Xc * SimTK::Vec3(p.joints[j].child_anchor.x, p.joints[j].child_anchor.y, 0);
+    SimTK::Vec3 a = Xc * SimTK::Vec3(p.joints[j].child_anchor.x, p.joints[j].child_anchor.y, p.joints[j].child_anchor_z);
     s.joint_world[j] = {a[0], a[1]};
   }
 }

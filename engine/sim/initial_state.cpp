@@ -77,7 +77,7 @@ void set_initial_state(const SimModel& model, const std::vector<double>& orienta
     const SimTK::MobilizedBody& b = m.matter.getMobilizedBody(m.link_body[root]);
     // Contact mode: resting on the ground at the static sinkage; on terrain,
     // tilted to its normal under the root and lifted to its height there.
-    double z = model.contact_mode() ? 0.5 * p.links[root].height - p.sim.contact_sinkage : 0.0;
+    double z = model.contact_mode() ? root_height_above_ground(p, topo, body) - p.sim.contact_sinkage : 0.0;
     SimTK::Rotation R(pose[root].theta, SimTK::ZAxis);
     SimTK::Vec3 at(pose[root].x, pose[root].y, z);
     if (model.contact_mode() && !p.terrain.flat()) {

@@ -1,6 +1,9 @@
 #include "engine/sim/sim_model.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "engine/model/rest_pose.h"
 
 #include "engine/sim/body_contact.h"
 #include "engine/sim/force_elements.h"
@@ -25,11 +28,30 @@ std::vector<ContactPoint> planar_contact_points(const Project& p) {
 }
 
 std::vector<ContactPoint> ground_contact_points(const Project& p) {
+  // The links whose bottoms rest on the ground carry their body's whole
+  // weight: a lifted link's (one hung above others on a hinge height) goes to
+  // them in proportion to their mass, and sizes their stiffness for the same
+  // static sinkage. A lifted link keeps its own-weight contacts: they press
+  // only when it touches the ground (the ski robot's body after a fall).
+  const Topology topo = build_topology(p);
+  const std::vector<double> z = rest_heights(p, topo);
+  std::vector<double> bottom(p.links.size()), lowest(topo.body_count(), 1e300);
+  for (size_t i = 0; i < p.links.size(); ++i) {
+    bottom[i] = z[i] - 0.5 * p.links[i].height;
+    double& low = lowest[topo.body_of_link[i]];
+    low = std::min(low, bottom[i]);
+  }
+  auto on_ground = [&](size_t i) { return bottom[i] <= lowest[topo.body_of_link[i]] + 1e-9; };
+  std::vector<double> ground_mass(topo.body_count(), 0.0), lifted_mass(topo.body_count(), 0.0);
+  for (size_t i = 0; i < p.links.size(); ++i)
+    (on_ground(i) ? ground_mass : lifted_mass)[topo.body_of_link[i]] += p.links[i].mass;
   std::vector<ContactPoint> out;
   const double a = 1.0 / (2.0 * std::sqrt(3.0));
   for (size_t i = 0; i < p.links.size(); ++i) {
     const Link& l = p.links[i];
-    const double share = 0.25 * l.mass;
+    const int b = topo.body_of_link[i];
+    const double carried = on_ground(i) && lifted_mass[b] > 0 ? l.mass * (1.0 + lifted_mass[b] / ground_mass[b]) : l.mass;
+    const double share = 0.25 * carried;
     const double fn = share * p.sim.gravity;
     const double k = fn / p.sim.contact_sinkage;
     const double c = 2.0 * p.sim.contact_damping_ratio * std::sqrt(k * share);
@@ -47,7 +69,7 @@ Body::Rigid link_body(const Link& l) {
   return Body::Rigid(MassProperties(l.mass, Vec3(0), inertia));
 }
 
-Transform planar_frame(Vec2 p) { return Transform(Rotation(), Vec3(p.x, p.y, 0)); }
+Transform hinge_frame(Vec2 p, double z) { return Transform(Rotation(), Vec3(p.x, p.y, z)); }
 
 }  // namespace
 
@@ -103,8 +125,8 @@ SimModel::SimModel(const Project& project, const ScaleLibrary& scales)
     } else {
       const Joint& jt = project.joints[j];
       MobilizedBody& parent = m.matter.updMobilizedBody(m.link_body[jt.parent]);
-      MobilizedBody::Pin pin(parent, planar_frame(jt.parent_anchor), link_body(l),
-                             planar_frame(jt.child_anchor));
+      MobilizedBody::Pin pin(parent, hinge_frame(jt.parent_anchor, jt.parent_anchor_z), link_body(l),
+                             hinge_frame(jt.child_anchor, jt.child_anchor_z));
       m.link_body[link] = pin.getMobilizedBodyIndex();
     }
   }

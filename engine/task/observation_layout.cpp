@@ -18,6 +18,11 @@ json observation_layout(const Project& p) {
     layout.push_back({{"name", "object_heading_in_head_frame_cos_sin"}, {"size", 2}});
     layout.push_back({{"name", "zone_in_head_frame_m"}, {"size", 2}});
   }
+  if (p.task.type == TaskType::ski) {
+    layout.push_back({{"name", "target_in_head_frame_m"}, {"size", 2}});
+    layout.push_back({{"name", "head_velocity_in_head_frame_m_s"}, {"size", 2}});
+    layout.push_back({{"name", "terrain_normal_in_head_frame_xy"}, {"size", 2}});
+  }
   return layout;
 }
 

@@ -4,6 +4,8 @@
 // The target block exists for point navigation only; delivery has, instead,
 //   object in the head frame [m] (2) | object heading in the head frame: cos, sin (2) |
 //   zone in the head frame [m] (2)
+// and ski (ski.h): target in the head frame [m] (2) | head velocity in the
+// head frame [m/s] (2) | the terrain normal in the head frame, x and y (2)
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -26,6 +26,7 @@ Project content(Project p) {
   for (Obstacle& o : p.world.obstacles) o.line = 0;
   for (WorldObject& o : p.world.objects) o.line = 0;
   p.world.grid.line = 0;
+  p.terrain.line = 0;
   return p;
 }
 

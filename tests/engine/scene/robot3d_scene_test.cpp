@@ -122,3 +122,37 @@ TEST_CASE("robot 3d scene: a tilted link's box follows its rotation") {
   CHECK(top_flat == Approx(upright.p[2] + 0.5 * p.links[0].height));
   CHECK(top_tilted == Approx(upright.p[2] + 0.5 * p.links[0].width));
 }
+
+TEST_CASE("robot 3d scene: on terrain the boards stand on the shaded snow and the camera follows the robot down the slope") {
+  Project p = test::shipped_project("ski.toml");
+  p.terrain.relief = Relief::none;  // the plain 20 deg slope
+  std::vector<LinkPose3> bodies = upright_bodies(p, rest_poses(p));
+  for (size_t i = 1; i < bodies.size(); ++i) {  // the boards' bottom centres on the surface
+    const Point3 foot = bodies[i].to_world({0, 0, -0.5 * p.links[i].height});
+    CHECK(foot[2] == Approx(sample_terrain(p.terrain, foot[0], foot[1]).height).margin(1e-9));
+  }
+  const Scene here = robot3d_scene(p, bodies, {});
+  auto is_snow = [](Color c) {  // shaded(terrain, lambert): every channel scaled alike
+    const double k = c.b / double(palette::terrain.b);
+    return c.a == 255 && std::abs(c.r - k * palette::terrain.r) <= 1.5 && std::abs(c.g - k * palette::terrain.g) <= 1.5;
+  };
+  // The snow: filled polylines drawn first (under the grid and the shadows),
+  // a 40 x 40 height field in view; the boxes' facets come after all polylines.
+  size_t snow = 0;
+  while (snow < here.polylines.size() && is_snow(here.polylines[snow].fill)) ++snow;
+  CHECK(snow > 1000);
+  CHECK(snow < here.polylines.size());  // grid lines and shadows over it
+  size_t links = 0;
+  for (const Triangle& t : here.triangles) links += is_link_shade(t.fill) ? 1 : 0;
+  CHECK(links >= 3 * bodies.size());
+  // 3 m further down the slope the picture is the same: the camera follows.
+  const double drop = 3.0 * std::tan(p.terrain.slope);
+  for (LinkPose3& b : bodies) b.p[0] += 3.0, b.p[2] -= drop;
+  const OrbitProjection cam_here = robot3d_camera(p, upright_bodies(p, rest_poses(p)), {});
+  const OrbitProjection cam_there = robot3d_camera(p, bodies, {});
+  Vec2 a, b;
+  REQUIRE(cam_here.project(upright_bodies(p, rest_poses(p))[0].p, a));
+  REQUIRE(cam_there.project(bodies[0].p, b));
+  CHECK(b.x == Approx(a.x).margin(1e-9));
+  CHECK(b.y == Approx(a.y).margin(1e-9));
+}
