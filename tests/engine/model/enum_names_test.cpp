@@ -32,7 +32,7 @@ TEST_CASE("enum names: every table maps each value to one spelling and back") {
 
 TEST_CASE("enum names: the file spellings are the documented ones, in order") {
   CHECK(names(task_type_names()) ==
-        std::vector<std::string>{"none", "open_loop", "point_navigation", "delivery"});
+        std::vector<std::string>{"none", "open_loop", "point_navigation", "delivery", "ski"});
   CHECK(names(wave_names()) == std::vector<std::string>{"square", "sine"});
   CHECK(names(target_pattern_names()) == std::vector<std::string>{"random", "line"});
   CHECK(names(objective_names()) ==
