@@ -20,6 +20,7 @@ LiveRun::LiveRun(const SimModel& model, LiveRunOptions options, ActionRule polic
     } else if (type == TaskType::ski) {
       auto ski = std::make_unique<Ski>(model, design);
       phased_ = ski.get();
+      ski_ = ski.get();
       task_ = std::move(ski);
     } else {
       auto delivery = std::make_unique<Delivery>(model, design);
@@ -82,6 +83,7 @@ void LiveRun::record() {
     f.targets.push_back(nav_->target());
     f.targets_reached = nav_->nav_metrics().targets_reached;
   }
+  if (ski_) f.targets.push_back(ski_->target());
   sim.object_poses(f.objects);
   const std::vector<ContactPoint>& contacts = sim.model().contacts();
   const int n = sim.model().link_count();

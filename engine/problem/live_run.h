@@ -108,6 +108,7 @@ class LiveRun {
   std::unique_ptr<Environment> task_;    // a policy task (owns its simulator)
   PhasedTask* phased_ = nullptr;          // task_ stepped in phases
   PointNavigation* nav_ = nullptr;        // task_ when it is point navigation (its target)
+  Ski* ski_ = nullptr;                    // task_ when it is skiing (its target)
   ActionRule policy_;
   Rng rng_;
   int phase_ = 0;  // physics steps into the current control step

@@ -31,13 +31,15 @@ namespace {
 RobotOverlay live_overlay(const Project& p, const LiveFrame& f, const std::vector<Vec2>& com_trace) {
   RobotOverlay overlay;
   overlay.title = fmt::format("{}  t = {:.2f} s", p.name, f.t);
-  if (!f.targets.empty()) overlay.title += fmt::format("  targets reached: {}", f.targets_reached);
+  if (p.task.type == TaskType::point_navigation)
+    overlay.title += fmt::format("  targets reached: {}", f.targets_reached);
   overlay.traces.push_back(com_trace);
   overlay.metres_per_newton = force_arrow_scale(p);
   for (const ContactForce& c : f.forces) overlay.forces.push_back({c.at, c.force});
   overlay.targets = f.targets;
   overlay.objects = f.objects;
   if (p.task.type == TaskType::point_navigation) overlay.target_radius = p.task.arrival_radius;
+  if (p.task.type == TaskType::ski) overlay.target_radius = p.task.ski.stop_radius;
   return overlay;
 }
 

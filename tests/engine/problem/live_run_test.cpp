@@ -227,3 +227,17 @@ TEST_CASE("live run: delivery plays the task exactly as the environment steps it
   CHECK(live.current().objects[0].origin() == direct.object_position());
   CHECK(live.current().targets.empty());  // the zone is drawn from the project, not as a target
 }
+
+TEST_CASE("live run: a ski project plays its task, with the stop target placed from the body's start") {
+  const Project p = test::shipped_project("ski.toml");
+  SimModel model(p, test::shipped_scales());
+  LiveRun run(model);
+  REQUIRE(run.current().targets.size() == 1);
+  const Vec2 target = rest_poses(p)[0].to_world(p.task.ski.target);
+  // The body starts tilted onto the slope (its centre shifted uphill along the
+  // normal), so its start frame is within a body height of the rest pose's.
+  CHECK(norm(run.current().targets[0] - target) < 0.1);
+  for (int k = 0; k < 20; ++k) run.step_frame();
+  CHECK(run.current().t > 0.0);
+  CHECK(run.current().bodies[1].p[2] < run.current().bodies[0].p[2] - 0.1);  // boards under the body
+}
