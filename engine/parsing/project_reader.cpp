@@ -285,6 +285,18 @@ void read_design(TomlTable& root, Project& p) {
   t->finish();
 }
 
+// A task's place [x, y] (m, within +-1e4), or `fallback` when absent.
+Vec2 read_place(TomlTable& t, const std::string& key, Vec2 fallback) {
+  if (!t.has(key)) {
+    t.allow(key);
+    return fallback;
+  }
+  std::vector<double> z = t.numbers_fixed(key, 2);
+  for (double v : z)
+    if (std::abs(v) > 1e4) t.fail(key, fmt::format("coordinates must be within +-1e4 m (got {})", v));
+  return {z[0], z[1]};
+}
+
 void read_delivery(TomlTable& t, Project& p) {
   Task& task = p.task;
   DeliverySettings& d = task.delivery;
@@ -313,14 +325,7 @@ void read_delivery(TomlTable& t, Project& p) {
   if (d.object_angle > M_PI) t.fail("object_angle_deg", "must be at most 180");
   d.object_spin = deg_to_rad(t.non_negative_or("object_spin_deg", rad_to_deg(d.object_spin)));
   if (d.object_spin > M_PI) t.fail("object_spin_deg", "must be at most 180");
-  if (t.has("zone")) {
-    std::vector<double> z = t.numbers_fixed("zone", 2);
-    for (double v : z)
-      if (std::abs(v) > 1e4) t.fail("zone", fmt::format("coordinates must be within +-1e4 m (got {})", v));
-    d.zone = {z[0], z[1]};
-  } else {
-    t.allow("zone");
-  }
+  d.zone = read_place(t, "zone", d.zone);
   d.zone_radius = t.positive_or("zone_radius", d.zone_radius);
   d.approach_weight = t.non_negative_or("approach_weight", d.approach_weight);
   d.delivery_weight = t.non_negative_or("delivery_weight", d.delivery_weight);
@@ -333,15 +338,8 @@ void read_ski(TomlTable& t, Project& p) {
   SkiSettings& k = task.ski;
   if (p.sim.mode != SimMode::contact)
     t.fail("type", "a ski task needs simulation.mode = \"contact\" (a 3D robot on the terrain)");
-  if (t.has("target")) {
-    std::vector<double> z = t.numbers_fixed("target", 2);
-    for (double v : z)
-      if (std::abs(v) > 1e4) t.fail("target", fmt::format("coordinates must be within +-1e4 m (got {})", v));
-    k.target = {z[0], z[1]};
-    if (norm(k.target) == 0.0) t.fail("target", "the target must not be the start");
-  } else {
-    t.allow("target");
-  }
+  k.target = read_place(t, "target", k.target);
+  if (norm(k.target) == 0.0) t.fail("target", "the target must not be the start");
   k.stop_radius = t.positive_or("stop_radius", k.stop_radius);
   k.stop_speed = t.positive_or("stop_speed", k.stop_speed);
   k.brake_radius = t.positive_or("brake_radius", k.brake_radius);

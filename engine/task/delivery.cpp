@@ -130,15 +130,12 @@ EpisodeMetrics Delivery::metrics() const {
 TaskSummary Delivery::summarize(const std::vector<EpisodeMetrics>& episodes,
                                 const std::vector<double>& returns) const {
   TaskSummary s = summary_base(episodes, returns);
-  const double n = std::max<double>(1.0, static_cast<double>(episodes.size()));
-  double sums[kSums] = {};
-  for (const EpisodeMetrics& e : episodes)
-    for (int k = 0; k < kSums && k < static_cast<int>(e.sums.size()); ++k) sums[k] += e.sums[k];
-  s.metrics = {{"success_rate", sums[kDelivered] / n},
-               {"time_to_deliver_s", sums[kTime] / n},
-               {"final_distance_m", sums[kFinalDistance] / n},
-               {"delivered", sums[kDelivered]},
-               {"start_distance_m", sums[kStartDistance] / n}};
+  const std::vector<double> mean = mean_sums(episodes, kSums);
+  s.metrics = {{"success_rate", mean[kDelivered]},
+               {"time_to_deliver_s", mean[kTime]},
+               {"final_distance_m", mean[kFinalDistance]},
+               {"delivered", mean[kDelivered] * static_cast<double>(episodes.size())},
+               {"start_distance_m", mean[kStartDistance]}};
   return s;
 }
 

@@ -124,14 +124,11 @@ EpisodeMetrics Ski::metrics() const {
 
 TaskSummary Ski::summarize(const std::vector<EpisodeMetrics>& episodes, const std::vector<double>& returns) const {
   TaskSummary s = summary_base(episodes, returns);
-  const double n = std::max<double>(1.0, static_cast<double>(episodes.size()));
-  double sums[kSums] = {};
-  for (const EpisodeMetrics& e : episodes)
-    for (int k = 0; k < kSums && k < static_cast<int>(e.sums.size()); ++k) sums[k] += e.sums[k];
-  s.metrics = {{"success_rate", sums[kStopped] / n},    {"fall_rate", sums[kFallen] / n},
-               {"final_distance_m", sums[kFinalDistance] / n}, {"final_speed_m_s", sums[kFinalSpeed] / n},
-               {"time_s", sums[kTime] / n},             {"overshoot_m", sums[kOvershoot] / n},
-               {"top_speed_m_s", sums[kTopSpeed] / n}};
+  const std::vector<double> mean = mean_sums(episodes, kSums);
+  s.metrics = {{"success_rate", mean[kStopped]},       {"fall_rate", mean[kFallen]},
+               {"final_distance_m", mean[kFinalDistance]}, {"final_speed_m_s", mean[kFinalSpeed]},
+               {"time_s", mean[kTime]},                {"overshoot_m", mean[kOvershoot]},
+               {"top_speed_m_s", mean[kTopSpeed]}};
   return s;
 }
 

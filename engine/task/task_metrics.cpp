@@ -1,5 +1,7 @@
 #include "engine/task/task_metrics.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include <stdexcept>
@@ -66,6 +68,15 @@ TaskSummary summary_base(const std::vector<EpisodeMetrics>& episodes, const std:
   for (double r : returns) s.mean_return += r;
   if (!returns.empty()) s.mean_return /= static_cast<double>(returns.size());
   return s;
+}
+
+std::vector<double> mean_sums(const std::vector<EpisodeMetrics>& episodes, int count) {
+  std::vector<double> mean(static_cast<size_t>(count), 0.0);
+  for (const EpisodeMetrics& e : episodes)
+    for (int k = 0; k < count && k < static_cast<int>(e.sums.size()); ++k) mean[k] += e.sums[k];
+  const double n = std::max<double>(1.0, static_cast<double>(episodes.size()));
+  for (double& v : mean) v /= n;
+  return mean;
 }
 
 }  // namespace squama

@@ -52,5 +52,7 @@ std::string summary_text(const TaskSummary& s, int headline = 2);
 // Sums, diverged count and mean return over episodes: the part of a summary
 // every task shares.
 TaskSummary summary_base(const std::vector<EpisodeMetrics>& episodes, const std::vector<double>& returns);
+// The mean over episodes of each of the first `count` sums (0 for none).
+std::vector<double> mean_sums(const std::vector<EpisodeMetrics>& episodes, int count);
 
 }  // namespace squama
