@@ -8,6 +8,7 @@
 #include <string>
 
 #include "engine/util/check.h"
+#include "fabrication/cgal_mesh.h"
 
 namespace squama::fab {
 
@@ -19,13 +20,8 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 
 Mesh to_cgal(const TriMesh& in, const char* role) {
   Mesh m;
-  std::vector<Mesh::Vertex_index> v;
-  v.reserve(in.vertices.size());
-  for (const auto& p : in.vertices) v.push_back(m.add_vertex(Kernel::Point_3(p[0], p[1], p[2])));
-  for (const auto& t : in.triangles) {
-    Mesh::Face_index f = m.add_face(v[t[0]], v[t[1]], v[t[2]]);
-    SQUAMA_ASSERT(f != Mesh::null_face(), std::string("boolean ") + role + " is not 2-manifold");
-  }
+  const bool manifold = add_trimesh(in, m);
+  SQUAMA_ASSERT(manifold, std::string("boolean ") + role + " is not 2-manifold");
   return m;
 }
 

@@ -6,6 +6,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include "engine/util/check.h"
+#include "fabrication/cgal_mesh.h"
 
 namespace squama::fab {
 
@@ -16,12 +17,8 @@ using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 
 Mesh to_cgal(const TriMesh& in) {
   Mesh m;
-  std::vector<Mesh::Vertex_index> v;
-  v.reserve(in.vertices.size());
-  for (const auto& p : in.vertices) v.push_back(m.add_vertex(Kernel::Point_3(p[0], p[1], p[2])));
-  for (const auto& t : in.triangles)
-    SQUAMA_ASSERT(m.add_face(v[t[0]], v[t[1]], v[t[2]]) != Mesh::null_face(),
-                  "interference operand is not 2-manifold");
+  const bool manifold = add_trimesh(in, m);
+  SQUAMA_ASSERT(manifold, "interference operand is not 2-manifold");
   return m;
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/util/check.h"
+#include "fabrication/cgal_mesh.h"
 
 namespace squama::fab {
 
@@ -45,13 +46,7 @@ std::string SolidCheck::problems() const {
 SolidCheck check_solid(const TriMesh& in) {
   SolidCheck c;
   Mesh m;
-  std::vector<Mesh::Vertex_index> v;
-  v.reserve(in.vertices.size());
-  for (const auto& p : in.vertices) v.push_back(m.add_vertex(Kernel::Point_3(p[0], p[1], p[2])));
-  c.manifold = true;
-  for (const auto& t : in.triangles) {
-    if (m.add_face(v[t[0]], v[t[1]], v[t[2]]) == Mesh::null_face()) c.manifold = false;
-  }
+  c.manifold = add_trimesh(in, m);
   if (!c.manifold || in.triangles.empty()) {
     c.manifold = false;
     return c;
