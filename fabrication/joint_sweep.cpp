@@ -37,6 +37,42 @@ std::vector<double> sweep_angles(const Joint& joint, double step) {
   return a;
 }
 
+namespace {
+
+// `side` (in the child's frame) in its parent's frame at joint angle q:
+// T(parent_anchor) R(q) T(-child_anchor).
+std::vector<TriMesh> placed(const std::vector<NamedMesh>& side, const Joint& joint, double q) {
+  const Vec2 off = joint.parent_anchor - rotate(joint.child_anchor, q);
+  std::vector<TriMesh> out;
+  for (const NamedMesh& m : side) out.push_back(transformed(m.mesh, q, {off.x, off.y, 0.0}));
+  return out;
+}
+
+}  // namespace
+
+std::vector<Interference> sweep_siblings(const Project& p, const FabricationResult& fab, double step) {
+  std::vector<Interference> found;
+  for (size_t a = 0; a < p.joints.size(); ++a)
+    for (size_t b = a + 1; b < p.joints.size(); ++b) {
+      const Joint &ja = p.joints[a], &jb = p.joints[b];
+      if (ja.parent != jb.parent) continue;
+      const std::vector<NamedMesh> side_a = link_side(p, fab, ja.child), side_b = link_side(p, fab, jb.child);
+      const std::vector<double> qb = sweep_angles(jb, step);
+      for (double qa : sweep_angles(ja, step)) {
+        const std::vector<TriMesh> at_a = placed(side_a, ja, qa);
+        for (double q : qb) {
+          const std::vector<TriMesh> at_b = placed(side_b, jb, q);
+          for (size_t i = 0; i < at_a.size(); ++i)
+            for (size_t k = 0; k < at_b.size(); ++k)
+              if (solids_interfere(at_a[i], at_b[k]))
+                found.push_back({static_cast<int>(a), qa, p.links[ja.child].name + ":" + side_a[i].name,
+                                 p.links[jb.child].name + ":" + side_b[k].name, static_cast<int>(b), q});
+        }
+      }
+    }
+  return found;
+}
+
 std::vector<Interference> sweep_joints(const Project& p, const FabricationResult& fab,
                                        double step) {
   std::vector<Interference> found;

@@ -16,6 +16,10 @@ struct Interference {
   int joint = -1;
   double angle = 0.0;  // rad
   std::string parent_part, child_part;
+  // Siblings (sweep_siblings): the other child's joint and angle; child_part
+  // is then the other child's part.
+  int other_joint = -1;
+  double other_angle = 0.0;
 };
 
 // Angles from lower to upper in steps of at most `step` (rad), both limits included.
@@ -24,5 +28,10 @@ std::vector<double> sweep_angles(const Joint& joint, double step);
 // Every interference found over the sweep of every joint (empty: all clear).
 std::vector<Interference> sweep_joints(const Project& project, const FabricationResult& fab,
                                        double step);
+
+// Two children of one parent turned together over a grid of their angles
+// (steps of at most `step` each): every pair of their parts that touch
+// (parent_part: the first child's, child_part: the second's).
+std::vector<Interference> sweep_siblings(const Project& project, const FabricationResult& fab, double step);
 
 }  // namespace squama::fab

@@ -6,6 +6,7 @@
 
 #include "engine/parsing/project_reader.h"
 #include "engine/util/angles.h"
+#include "fabrication/convex_polygon.h"
 #include "test_paths.h"
 
 using namespace squama;
@@ -71,4 +72,46 @@ TEST_CASE("joint sweep: it finds the collisions of links cut too wide or too clo
   const std::vector<Interference> b =
       sweep_joints(p, fabricate(p, scales, p.design.orientation, close), deg_to_rad(10));
   CHECK(!b.empty());
+}
+
+namespace {
+
+// Whether the simulated boxes of two sibling links, each grown by `margin`
+// on every side, overlap at the joints' angles (in the parent's frame).
+bool boxes_meet(const Project& p, int ja, double qa, int jb, double qb, double margin) {
+  auto box = [&](int j, double q) {
+    const Joint& jt = p.joints[j];
+    const Link& l = p.links[jt.child];
+    const Vec2 off = jt.parent_anchor - rotate(jt.child_anchor, q);
+    return placed_rectangle(-0.5 * l.length - margin, 0.5 * l.length + margin, -0.5 * l.width - margin,
+                            0.5 * l.width + margin, q, off);
+  };
+  return std::abs(polygon_area(intersect_convex(box(ja, qa), box(jb, qb)))) > 1e-10;
+}
+
+}  // namespace
+
+TEST_CASE("joint sweep: the Y robot's printed legs touch each other only where its simulated links come within 5 mm") {
+  // The legs hang 30 mm apart from the body's tail: over +-120 deg each they
+  // meet, in print as in the simulation's self-collision. What the user relies
+  // on: the simulated boxes stand for the printed parts, which reach past a
+  // box only by the servo seat and adapter, under 5 mm.
+  const ScaleLibrary scales = library();
+  const Project p = read_project(test::project_path("robot_y_nav.toml").string(), scales);
+  const FabricationResult r = fabricate(p, scales, p.design.orientation, {});
+  const std::vector<Interference> found = sweep_siblings(p, r, deg_to_rad(20));
+  REQUIRE(!found.empty());  // they do meet: the check is not vacuous
+  int beyond_5mm = 0, beyond_box = 0;
+  for (const Interference& i : found) {
+    CHECK(p.joints[i.joint].parent == p.joints[i.other_joint].parent);
+    beyond_5mm += boxes_meet(p, i.joint, i.angle, i.other_joint, i.other_angle, 5e-3) ? 0 : 1;
+    beyond_box += boxes_meet(p, i.joint, i.angle, i.other_joint, i.other_angle, 0.0) ? 0 : 1;
+  }
+  CHECK(beyond_5mm == 0);
+  CHECK(beyond_box > 0);  // the seats do reach past the bare boxes near the range ends
+  // At the rest angles (-35 / +35 deg) the legs are clear.
+  Project rest = p;
+  for (Joint& j : rest.joints)
+    if (j.parent == p.link_index("body")) j.lower = j.upper = j.rest_angle;
+  CHECK(sweep_siblings(rest, r, deg_to_rad(20)).empty());
 }
