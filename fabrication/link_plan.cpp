@@ -169,8 +169,6 @@ std::vector<Vec2> place_screws(const Project& p, const LinkPlan& lp, const Chass
 
 std::vector<Vec2> body_cavity(const LinkPlan& lp, const RobotPlan& rp, const ChassisParams& c) {
   std::vector<Vec2> cav = inset_convex(lp.outline, c.body_wall);
-  Vec2 centroid;
-  for (Vec2 q : lp.outline) centroid = centroid + (1.0 / lp.outline.size()) * q;
   for (const ServoSeat& s : lp.seats) {
     const Vec2 ax = unit(rp.joints[s.joint].parent_axis);
     double reach = 0.0;  // the tab's far end along the servo axis
@@ -181,15 +179,27 @@ std::vector<Vec2> body_cavity(const LinkPlan& lp, const RobotPlan& rp, const Cha
     const Vec2 ax = rp.joints[k.joint].child_axis;
     cav = clip_half_plane(cav, k.centre + (k.radius + c.body_wall) * ax, -1.0 * ax);
   }
-  for (Vec2 s : lp.screws) {
-    const Vec2 n = unit(s - centroid);
-    cav = clip_half_plane(cav, s - c.boss_radius * n, n);
-  }
+  cav = clear_of_screws(std::move(cav), lp, c.boss_radius);
   if (cav.size() < 3 || polygon_area(cav) < 25e-6) cav.clear();
   return cav;
 }
 
 }  // namespace
+
+Vec2 outline_centre(const LinkPlan& plan) {
+  Vec2 centroid;
+  for (Vec2 q : plan.outline) centroid = centroid + (1.0 / plan.outline.size()) * q;
+  return centroid;
+}
+
+std::vector<Vec2> clear_of_screws(std::vector<Vec2> polygon, const LinkPlan& plan, double distance) {
+  const Vec2 centre = outline_centre(plan);
+  for (Vec2 s : plan.screws) {
+    const Vec2 n = unit(s - centre);
+    polygon = clip_half_plane(polygon, s - distance * n, n);
+  }
+  return polygon;
+}
 
 RobotPlan plan_robot(const Project& p, const ChassisParams& c) {
   RobotPlan rp;

@@ -94,4 +94,11 @@ std::vector<std::vector<Vec2>> footprint_pieces(const LinkPlan& plan);
 // The seat a link's servo for `joint` sits in, or nullptr.
 const ServoSeat* seat_for(const LinkPlan& plan, int joint);
 
+// `polygon` (convex) cut back to stay `distance` clear of each stack screw:
+// clipped across the line from the outline's centroid to the screw.
+std::vector<Vec2> clear_of_screws(std::vector<Vec2> polygon, const LinkPlan& plan, double distance);
+
+// The centroid of the link's outline (its vertices' mean).
+Vec2 outline_centre(const LinkPlan& plan);
+
 }  // namespace squama::fab

@@ -76,12 +76,8 @@ TriMesh bottom_panel_mesh(const ChassisLayout& lay, const LinkPlan& plan, const 
   std::vector<Vec2> recess = corners.empty() ? corners : convex_hull(corners);
   if (!recess.empty()) {
     recess = intersect_convex(recess, inset_convex(plan.outline, 1e-3));
-    Vec2 centroid;
-    for (Vec2 q : plan.outline) centroid = centroid + (1.0 / plan.outline.size()) * q;
-    for (Vec2 s : plan.screws) {
-      const Vec2 n = (1.0 / norm(s - centroid)) * (s - centroid);
-      recess = clip_half_plane(recess, s - c.boss_radius * n, n);
-    }
+    recess = clear_of_screws(std::move(recess), plan, c.boss_radius);
+    const Vec2 centroid = outline_centre(plan);
     for (const Keepout& k : plan.keepouts) {
       const Vec2 n = (1.0 / norm(centroid - k.centre)) * (centroid - k.centre);
       recess = clip_half_plane(recess, k.centre + (k.radius + 1e-3) * n, -1.0 * n);
