@@ -31,9 +31,11 @@ std::string project_summary(const Project& p, const ScaleLibrary& scales) {
                      name_of(sim_mode_names(), p.sim.mode), p.sim.time_step, p.sim.control_rate,
                      static_cast<long>(std::lround(1.0 / (p.sim.control_rate * p.sim.time_step))));
   out += fmt::format(
-      "robot    {} links, {} joints, {} bodies, {} DOFs (planar), total length {:.3f} m, "
+      "robot    {} links, {} joints, {} bodies, {} DOFs ({}), total length {:.3f} m, "
       "body length {:.3f} m (head '{}'), total mass {:.3f} kg\n",
-      p.links.size(), p.joints.size(), topo.body_count(), planar_dofs(topo, p), p.total_length(),
+      p.links.size(), p.joints.size(), topo.body_count(),
+      planar_dofs(topo, p) + (p.sim.mode == SimMode::contact ? 3 * topo.body_count() : 0),
+      p.sim.mode == SimMode::contact ? "3D" : "planar", p.total_length(),
       p.body_length(), p.links.empty() ? "" : p.links[0].name, p.total_mass());
   // Name columns as wide as the longest name, so long names keep the table aligned.
   size_t link_w = 12, scale_w = 14, joint_w = 10;

@@ -72,3 +72,10 @@ TEST_CASE("scale table: every scale with its raw and effective profile at 45 deg
           return l.find(" raw ") != std::string::npos;
         }) == static_cast<long>(test::shipped_scales().ids().size()));
 }
+
+TEST_CASE("project summary: a contact-mode robot counts its free bodies' 3D degrees of freedom") {
+  const Project p = test::shipped_project("ski.toml");
+  const std::string s = project_summary(p, test::shipped_scales());
+  // One free body (6) and two hips: 8, where the planar count would say 5.
+  CHECK_THAT(s, Catch::Contains("3 links, 2 joints, 1 bodies, 8 DOFs (3D)"));
+}
