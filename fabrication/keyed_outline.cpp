@@ -49,4 +49,10 @@ double distance_to_convex(const std::vector<Vec2>& polygon, Vec2 p) {
   return d;
 }
 
+bool contains_point(const std::vector<Vec2>& points, Vec2 p) {
+  for (Vec2 q : points)
+    if (norm(q - p) < 1e-9) return true;
+  return false;
+}
+
 }  // namespace squama::fab

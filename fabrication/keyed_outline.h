@@ -31,4 +31,8 @@ std::vector<Vec2> placed_outline(const std::vector<Vec2>& outline, Vec2 centre, 
 bool inside_convex(const std::vector<Vec2>& polygon, Vec2 p, double tol);
 double distance_to_convex(const std::vector<Vec2>& polygon, Vec2 p);
 
+// Whether `points` holds `p`, to within 1e-9 m: the same screw or hole
+// position reached along two routes.
+bool contains_point(const std::vector<Vec2>& points, Vec2 p);
+
 }  // namespace squama::fab

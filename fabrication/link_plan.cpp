@@ -270,8 +270,8 @@ void plan_cap(const Project& p, LinkPlan& lp, const ChassisParams& c) {
     // Every other stack screw whose head would land on the cap goes through
     // it too, with a boss of its own.
     for (Vec2 s : lp.screws) {
-      bool listed = false, covered = false;
-      for (Vec2 q : screws[i]) listed = listed || norm(q - s) < 1e-9;
+      const bool listed = contains_point(screws[i], s);
+      bool covered = false;
       for (const auto& piece : pieces[i]) covered = covered || distance_to_convex(piece, s) < c.boss_radius;
       if (listed || !covered) continue;
       screws[i].push_back(s);
@@ -288,8 +288,7 @@ void plan_cap(const Project& p, LinkPlan& lp, const ChassisParams& c) {
   for (size_t i = 0; i < lp.seats.size(); ++i)
     for (size_t j = i + 1; j < lp.seats.size(); ++j) {
       bool joined = false;
-      for (Vec2 a : screws[i])
-        for (Vec2 b : screws[j]) joined = joined || norm(a - b) < 1e-9;
+      for (Vec2 a : screws[i]) joined = joined || contains_point(screws[j], a);
       for (const auto& x : pieces[i])
         for (const auto& y : pieces[j]) {
           const std::vector<Vec2> both = intersect_convex(x, y);
@@ -304,11 +303,8 @@ void plan_cap(const Project& p, LinkPlan& lp, const ChassisParams& c) {
       if (root(j) != i) continue;
       cap.seats.push_back(static_cast<int>(j));
       for (const auto& piece : pieces[j]) cap.pieces.push_back(piece);
-      for (Vec2 s : screws[j]) {
-        bool known = false;
-        for (Vec2 q : cap.screws) known = known || norm(q - s) < 1e-9;
-        if (!known) cap.screws.push_back(s);
-      }
+      for (Vec2 s : screws[j])
+        if (!contains_point(cap.screws, s)) cap.screws.push_back(s);
     }
     for (Vec2 s : cap.screws) lp.cap_screws.push_back(s);
     lp.caps.push_back(std::move(cap));

@@ -192,9 +192,8 @@ std::vector<TriMesh> adapter_spacers(const Project& project, const RobotPlan& pl
   const double z1 = plan.links[j.parent].z.horn_top;
   std::vector<TriMesh> out;
   for (Vec2 s : adapter_screws(project, plan, joint)) {
-    double z0 = child.z.top;  // on the top cover, or on the child's servo cap
-    for (Vec2 q : child.cap_screws)
-      if (norm(q - s) < 1e-9) z0 = child.cap_top;
+    // On the top cover, or on the child's servo cap.
+    const double z0 = contains_point(child.cap_screws, s) ? child.cap_top : child.z.top;
     if (z1 - z0 < 0.2e-3) continue;
     out.push_back(mesh_difference(cylinder_mesh(s, c.boss_radius, z0, z1, 24),
                                   hole_cutter(s, c.screw_hole_diameter / 2, z0 - kOvershoot,
