@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 void add_batch_command(CLI::App& app) {
   struct Options {
     std::string sweep, out;
-    bool resume = false;
+    bool resume = false, summarize = false;
     int jobs = 0;
   };
   auto o = std::make_shared<Options>();
@@ -45,6 +45,10 @@ void add_batch_command(CLI::App& app) {
                 "Continue a killed batch: finished runs are kept, partial ones resume");
   cmd->add_option("--jobs", o->jobs, "Runs at once (default: the cores)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--summarize", o->summarize,
+                "Run nothing: write the summary, curves and significance of the runs finished "
+                "so far (a long study's interim results)")
+      ->excludes("--resume");
   cmd->callback([o] {
     const ProcessGroup* group = job_processes();
     const bool writer = rank_of(group) == 0;
@@ -56,8 +60,12 @@ void add_batch_command(CLI::App& app) {
     const fs::path out(o->out), record = out / "sweep.toml";
     const std::string text = read_file(o->sweep);
     std::error_code ec;
+    if (o->summarize && !fs::exists(record, ec))
+      throw UserError(fmt::format("{}: holds no batch (no sweep.toml); --summarize reads a batch "
+                                  "that has started",
+                                  o->out));
     if (fs::exists(record, ec)) {
-      if (!o->resume)
+      if (!o->resume && !o->summarize)
         throw UserError(fmt::format(
             "{}: holds a batch already (sweep.toml); --resume continues it, or give a new --out",
             o->out));
@@ -84,14 +92,15 @@ void add_batch_command(CLI::App& app) {
       if (b.ranks > 1) fmt::print(stderr, "[rank {}] {}\n", b.rank, line);
       else fmt::print(stderr, "{}\n", line);
     };
-    if (writer)
+    if (writer && !o->summarize)
       fmt::print(stderr,
                "batch {}: {} runs of squama {} ({} projects x {} methods x {} seeds), {} at once, "
                "into {}\n",
                sweep.name, runs.size(), sweep.command, sweep.projects.size(), sweep.methods.size(),
                sweep.seeds.size(), b.jobs, o->out);
-    std::vector<RunOutcome> outcomes = run_batch(sweep, runs, b);
-    if (group) {  // every run's exit code from the rank that ran it
+    std::vector<RunOutcome> outcomes =
+        o->summarize ? std::vector<RunOutcome>(runs.size()) : run_batch(sweep, runs, b);
+    if (group && !o->summarize) {  // every run's exit code from the rank that ran it
       std::string mine;
       for (const RunOutcome& r : outcomes) mine += std::to_string(r.exit_code) + "\n";
       std::istringstream all(group->allgather(mine));

@@ -109,6 +109,14 @@ TEST_CASE("batch cli: a batch killed mid-run resumes to the same per-run results
   const auto orphans = run_command("sleep 0.5; pgrep -f -c '[" + runs.substr(0, 1) + "]" +
                                    runs.substr(1) + "' || true");
   CHECK(orphans.output == "0\n");
+  // --summarize reports the finished runs and runs nothing.
+  const auto interim = run_squama("batch " + shell_arg(sweep("spin_smoke.toml")) +
+                                  " --summarize --out " + shell_arg(part));
+  INFO(interim.output);
+  REQUIRE(interim.exit_code == 0);
+  CHECK(run_dirs(part).size() == finished_before);
+  CHECK_THAT(read_file(part / "summary.md"),
+             Catch::Contains(std::to_string(finished_before) + " of 9 runs finished"));
   const auto again = run_squama("batch " + shell_arg(sweep("spin_smoke.toml")) +
                                 " --jobs 2 --resume --out " + shell_arg(part));
   INFO(again.output);
@@ -147,6 +155,11 @@ TEST_CASE(
   r = run_squama("batch " + shell_arg(s) + " --out " + shell_arg(dir / "c"));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains("s.toml:2: batch.projects: list at least one project file"));
+  CHECK_FALSE(fs::exists(dir / "c"));
+  squama::write_file_atomic(s, text);
+  r = run_squama("batch " + shell_arg(s) + " --summarize --out " + shell_arg(dir / "c"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.output, Catch::Contains("holds no batch (no sweep.toml)"));
   CHECK_FALSE(fs::exists(dir / "c"));
   // A run that fails (an option design rejects) is named with its log; the batch exits 2.
   squama::write_file_atomic(
