@@ -92,6 +92,13 @@ void add_batch_command(CLI::App& app) {
       if (b.ranks > 1) fmt::print(stderr, "[rank {}] {}\n", b.rank, line);
       else fmt::print(stderr, "{}\n", line);
     };
+    // After every finished run: the summary so far (summary.csv, summary.md,
+    // curves.csv, significance.md; curves.png at the end), so a long study
+    // can be read, and the workbench's Run tab follows it, while it runs.
+    if (writer)
+      b.run_finished = [&sweep, &runs, &o] {
+        write_batch_summary(sweep, collect_results(sweep, runs), o->out);
+      };
     if (writer && !o->summarize)
       fmt::print(stderr,
                "batch {}: {} runs of squama {} ({} projects x {} methods x {} seeds), {} at once, "

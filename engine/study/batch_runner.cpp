@@ -95,6 +95,7 @@ std::vector<RunOutcome> run_batch(const Sweep& sweep, const std::vector<BatchRun
                          r.seed, out[i].wall_seconds) +
              (out[i].exit_code == 0 ? ""
                                     : fmt::format(" (exit {}; see {})", out[i].exit_code, r.log)));
+      if (out[i].exit_code == 0 && o.run_finished) o.run_finished();
     }
   };
   std::vector<std::thread> pool;

@@ -19,6 +19,9 @@ struct BatchOptions {
   // runs i with i % ranks == rank, as single-process children; the others'
   // outcomes are left at their defaults for the caller to gather.
   int rank = 0, ranks = 1;
+  // Called after each run this process finishes without error (one at a time):
+  // the batch writes its interim summary there.
+  std::function<void()> run_finished = nullptr;
 };
 
 struct RunOutcome {

@@ -67,7 +67,19 @@ TEST_CASE(
                    std::lock_guard<std::mutex> lock(mu);
                    lines.push_back(l);
                  }};
+  // The interim-summary hook: once per run that finished, each time with at
+  // least that many on disk (the other job's run may have just finished too).
+  int finished_calls = 0;
+  bool counts_agree = true;
+  o.run_finished = [&] {
+    ++finished_calls;
+    int on_disk = 0;
+    for (const BatchRun& r : s.runs) on_disk += run_state(r) == RunState::finished;
+    counts_agree = counts_agree && on_disk >= finished_calls;
+  };
   const std::vector<RunOutcome> out = run_batch(s.sweep, s.runs, o);
+  CHECK(finished_calls == 4);
+  CHECK(counts_agree);
   REQUIRE(out.size() == 6);
   CHECK(s.calls() == 6);
   CHECK_FALSE(fs::exists(s.dir / "single_process.txt"));  // one process: nothing to tell
