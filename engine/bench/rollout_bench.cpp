@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "engine/learn/ppo_update.h"
+#include "engine/model/enum_names.h"
 #include "engine/problem/navigation_problem.h"
 
 namespace squama {
@@ -20,18 +21,22 @@ std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file,
         make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size(),
                        slots[0].env->design_inputs());
     RolloutBuffer buf;
-    double best = 1e300;
+    double best = 1e300, res_reward = 0.0;
     for (int r = 0; r < repeats; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
       collect_rollout(slots, st.ac, st.obs_norm, st.rewards, {steps_per_env, n, cfg.gamma}, buf);
       best = std::min(best,
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      if (r == 0) res_reward = buf.reward.mean();
     }
     RolloutBenchResult res;
     res.workers = n;
     res.control_steps = long(cfg.envs) * steps_per_env;
     res.control_steps_per_s = res.control_steps / best;
     res.sim_steps_per_s = res.control_steps_per_s * p.model->steps_per_control();
+    res.time_step = p.model->project().sim.time_step;
+    res.integrator = name_of(integrator_names(), p.model->project().sim.integrator);
+    res.mean_reward = res_reward;
     out.push_back(res);
   }
   return out;
@@ -43,7 +48,10 @@ nlohmann::json rollout_bench_json(const std::vector<RolloutBenchResult>& results
     arr.push_back({{"workers", r.workers},
                    {"control_steps_per_s", r.control_steps_per_s},
                    {"sim_steps_per_s", r.sim_steps_per_s},
-                   {"control_steps", r.control_steps}});
+                   {"control_steps", r.control_steps},
+                   {"time_step", r.time_step},
+                   {"integrator", r.integrator},
+                   {"mean_reward", r.mean_reward}});
   return {{"results", arr}};
 }
 

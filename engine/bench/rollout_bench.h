@@ -16,6 +16,13 @@ struct RolloutBenchResult {
   int workers = 0;
   double control_steps_per_s = 0, sim_steps_per_s = 0;
   long control_steps = 0;
+  // Beside the speed, what it was measured at: the project's physics step and
+  // integrator, and the first rollout's mean reward per control step (as
+  // the learner sees it), the same for every worker count: the results do
+  // not depend on it.
+  double time_step = 0;
+  std::string integrator;
+  double mean_reward = 0;
 };
 
 std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file,

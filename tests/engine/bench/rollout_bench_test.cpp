@@ -20,8 +20,14 @@ TEST_CASE("rollout bench: one result per worker count, counting every environmen
     CHECK(x.sim_steps_per_s / x.control_steps_per_s ==
           Approx(20.0));  // tiny_nav: 5 ms steps, 10 Hz control
   }
+  // Beside the speed: the scheme, and a reward the worker count does not change.
+  CHECK(r[0].time_step == 0.005);
+  CHECK(r[0].integrator == "implicit_euler");
+  CHECK(r[0].mean_reward != 0.0);
+  CHECK(r[1].mean_reward == r[0].mean_reward);
   const nlohmann::json j = rollout_bench_json(r);
   REQUIRE(j["results"].size() == 2);
+  CHECK(j["results"][1]["mean_reward"] == r[1].mean_reward);
   CHECK(j["results"][1]["workers"] == 2);
   CHECK(j["results"][0]["control_steps"] == 16);
 }
