@@ -2,7 +2,8 @@
 # scripts/study_archive carries a batch across machines: a batch's finished
 # runs, saved and restored into a fresh folder, are taken as finished by
 # --resume (nothing re-runs) and give the same summary and curves; an
-# unfinished run is not saved.
+# unfinished run is saved only with --with-partial, whole, and replaced by
+# its finished files once it finishes.
 #   tests/study_archive_test.sh SQUAMA SOURCE_DIR
 set -euo pipefail
 squama=$1 src=$2
@@ -13,8 +14,15 @@ sweep="$src/projects/sweeps/spin_smoke.toml"
 # An unfinished run: its run.json says so.
 mkdir -p "$tmp/a/runs/three_link_spin/unfinished_s9"
 echo '{"finished": false}' > "$tmp/a/runs/three_link_spin/unfinished_s9/run.json"
+echo '{}' > "$tmp/a/runs/three_link_spin/unfinished_s9/checkpoint.json"
 "$src/scripts/study_archive" save "$tmp/a" "$tmp/archive"
 [ ! -e "$tmp/archive/runs/three_link_spin/unfinished_s9" ] || { echo "FAIL: an unfinished run was saved"; exit 1; }
+"$src/scripts/study_archive" save --with-partial "$tmp/a" "$tmp/partial"
+[ -f "$tmp/partial/runs/three_link_spin/unfinished_s9/checkpoint.json" ] || { echo "FAIL: --with-partial left out a checkpoint"; exit 1; }
+echo '{"finished": true}' > "$tmp/a/runs/three_link_spin/unfinished_s9/run.json"
+"$src/scripts/study_archive" save --with-partial "$tmp/a" "$tmp/partial"
+[ ! -e "$tmp/partial/runs/three_link_spin/unfinished_s9/checkpoint.json" ] || { echo "FAIL: a finished run kept its checkpoint"; exit 1; }
+rm -rf "$tmp/a/runs/three_link_spin/unfinished_s9" "$tmp/partial"
 [ ! -e "$tmp/archive/runs/three_link_spin/trust_region_s1/final_policy.json" ] || { echo "FAIL: kept a file it should not"; exit 1; }
 "$src/scripts/study_archive" restore "$tmp/archive" "$tmp/b"
 "$squama" batch "$sweep" --out "$tmp/b" --resume --jobs 2 > "$tmp/b.log" 2>&1
