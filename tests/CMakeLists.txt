@@ -38,6 +38,10 @@ add_test(NAME "layers: no include points up the tree (engine below app and fabri
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
 add_test(NAME "study archive: a batch's finished runs, saved into the repository and restored on a fresh machine, resume as finished with the same summary (scripts/study_archive)"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_archive_test.sh $<TARGET_FILE:squama> ${PROJECT_SOURCE_DIR})
+if(SQUAMA_SANITIZE)  # the binary it runs draws curves.png through OSMesa: the same suppressions
+  set_tests_properties("study archive: a batch's finished runs, saved into the repository and restored on a fresh machine, resume as finished with the same summary (scripts/study_archive)"
+                       PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
 add_test(NAME "run.py: the deployment runner byte-compiles (engine/deploy/run.py)"
          COMMAND Python3::Interpreter -c "import sys; compile(open(sys.argv[1]).read(), sys.argv[1], 'exec')"
                  ${PROJECT_SOURCE_DIR}/engine/deploy/run.py)

@@ -10,7 +10,7 @@ squama=$1 src=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 sweep="$src/projects/sweeps/spin_smoke.toml"
-"$squama" batch "$sweep" --out "$tmp/a" --jobs 2 > "$tmp/a.log" 2>&1
+"$squama" batch "$sweep" --out "$tmp/a" --jobs 2 > "$tmp/a.log" 2>&1 || { echo "FAIL: the batch"; cat "$tmp/a.log"; exit 1; }
 # An unfinished run: its run.json says so.
 mkdir -p "$tmp/a/runs/three_link_spin/unfinished_s9"
 echo '{"finished": false}' > "$tmp/a/runs/three_link_spin/unfinished_s9/run.json"
@@ -25,7 +25,7 @@ echo '{"finished": true}' > "$tmp/a/runs/three_link_spin/unfinished_s9/run.json"
 rm -rf "$tmp/a/runs/three_link_spin/unfinished_s9" "$tmp/partial"
 [ ! -e "$tmp/archive/runs/three_link_spin/trust_region_s1/final_policy.json" ] || { echo "FAIL: kept a file it should not"; exit 1; }
 "$src/scripts/study_archive" restore "$tmp/archive" "$tmp/b"
-"$squama" batch "$sweep" --out "$tmp/b" --resume --jobs 2 > "$tmp/b.log" 2>&1
+"$squama" batch "$sweep" --out "$tmp/b" --resume --jobs 2 > "$tmp/b.log" 2>&1 || { echo "FAIL: the resumed batch"; cat "$tmp/b.log"; exit 1; }
 grep -q "every run already finished" "$tmp/b.log" || { echo "FAIL: the restored runs ran again"; cat "$tmp/b.log"; exit 1; }
 # summary.csv without the wall time and folder columns, curves.csv whole.
 diff <(cut -d, -f1-7 "$tmp/a/summary.csv") <(cut -d, -f1-7 "$tmp/b/summary.csv") || { echo "FAIL: summary differs"; exit 1; }
