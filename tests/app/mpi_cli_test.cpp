@@ -36,9 +36,16 @@ nlohmann::json without_wall(nlohmann::json j) {
   return j;
 }
 
-// `squama ARGS` on `ranks` ranks (as root in CI: --allow-run-as-root).
+// `squama ARGS` on `ranks` ranks (as root in CI: --allow-run-as-root). For
+// the sanitizer build (README "Sanitizers"): Open MPI and PMIx keep their
+// components loaded, and LeakSanitizer unwinds fully, so that the runtime's
+// own allocations carry the library names tests/lsan.supp suppresses. Both
+// are no-ops otherwise.
 squama::test::CommandResult mpirun(int ranks, const std::string& args) {
-  return run_command(std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " +
+  return run_command("OMPI_MCA_mca_base_component_disable_dlclose=1 "
+                     "PMIX_MCA_mca_base_component_disable_dlclose=1 "
+                     "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0\" " +
+                     std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " +
                      std::to_string(ranks) + " " + shell_arg(SQUAMA_BINARY) + " " + args);
 }
 
