@@ -36,10 +36,11 @@ squama_test_executable(squama_fabrication_tests fabrication squama_fabrication P
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME "layers: no include points up the tree (engine below app and fabrication, util/model/friction/io/scale/contact/parsing/sim/task/learn/problem/design in order)"
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
-add_test(NAME "study archive: a batch's finished runs, saved into the repository and restored on a fresh machine, resume as finished with the same summary (scripts/study_archive)"
+set(study_archive_test "study archive: a batch's finished runs, saved into the repository and restored on a fresh machine, resume as finished with the same summary (scripts/study_archive)")
+add_test(NAME ${study_archive_test}
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_archive_test.sh $<TARGET_FILE:squama> ${PROJECT_SOURCE_DIR})
 if(SQUAMA_SANITIZE)  # the binary it runs draws curves.png through OSMesa: the same suppressions
-  set_tests_properties("study archive: a batch's finished runs, saved into the repository and restored on a fresh machine, resume as finished with the same summary (scripts/study_archive)"
+  set_tests_properties(${study_archive_test}
                        PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()
 add_test(NAME "run.py: the deployment runner byte-compiles (engine/deploy/run.py)"

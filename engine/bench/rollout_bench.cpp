@@ -21,13 +21,13 @@ std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file,
         make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size(),
                        slots[0].env->design_inputs());
     RolloutBuffer buf;
-    double best = 1e300, res_reward = 0.0;
+    double best = 1e300, first_reward = 0.0;
     for (int r = 0; r < repeats; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
       collect_rollout(slots, st.ac, st.obs_norm, st.rewards, {steps_per_env, n, cfg.gamma}, buf);
       best = std::min(best,
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      if (r == 0) res_reward = buf.reward.mean();
+      if (r == 0) first_reward = buf.reward.mean();
     }
     RolloutBenchResult res;
     res.workers = n;
@@ -36,7 +36,7 @@ std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file,
     res.sim_steps_per_s = res.control_steps_per_s * p.model->steps_per_control();
     res.time_step = p.model->project().sim.time_step;
     res.integrator = name_of(integrator_names(), p.model->project().sim.integrator);
-    res.mean_reward = res_reward;
+    res.mean_reward = first_reward;
     out.push_back(res);
   }
   return out;
