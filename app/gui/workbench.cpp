@@ -85,11 +85,12 @@ Workbench open_workbench(const std::string& project_file, const std::string& sca
     const std::filesystem::path inner = wb.run.folder->project_file();
     if (wb.run.folder->has_project()) {
       wb.project = read_project(inner.string(), wb.scales);
-    } else {
+      wb.save_path = inner.string();
+    } else {  // a batch, or a run that has not written its project yet: never save into it
       wb.project.name = "untitled";
       edit::add_link(wb.project, wb.scales.ids().front());
+      wb.save_path = "untitled.toml";
     }
-    wb.save_path = inner.string();
     const std::filesystem::path policy = std::filesystem::path(project_file) / "policy.json";
     if (std::filesystem::exists(policy)) wb.simulation.policy_file = policy.string();
   } else {

@@ -33,8 +33,9 @@ struct Workbench {
 };
 
 // Loads `project_file` (a new one-link project when empty). A directory is a
-// run folder: the run monitor watches it, its project.toml, if any, is
-// loaded and its policy.json drives the live simulation. `policy_file`
+// run or batch folder: the run monitor watches it, its project.toml, if any,
+// is loaded (else a new project, saved as untitled.toml, never into the
+// folder) and its policy.json drives the live simulation. `policy_file`
 // (optional) names the policy instead. UserError for a bad file, as `squama
 // check` reports it.
 Workbench open_workbench(const std::string& project_file, const std::string& scales_dir,

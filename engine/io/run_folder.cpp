@@ -105,6 +105,12 @@ std::vector<std::string> RunFolder::problems() const {
 
 std::vector<std::string> RunFolder::missing() const {
   std::vector<std::string> out;
+  std::error_code ec;
+  if (fs::is_regular_file(dir_ / "sweep.toml", ec)) {  // a batch: its reports, not a run's files
+    for (const WatchedFile* f : {&batch_summary.file, &curves.file, &significance.file})
+      if (!f->exists()) out.push_back(f->path().filename().string());
+    return out;
+  }
   if (!has_project()) out.push_back("project.toml");
   for (const WatchedFile* f : {&curves.file, &history.file, &summary.file, &eval.file})
     if (!f->exists()) out.push_back(f->path().filename().string());

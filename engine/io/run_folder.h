@@ -47,7 +47,8 @@ class RunFolder {
 
   // "name: message" for every file that failed to read.
   std::vector<std::string> problems() const;
-  // Names of the expected files that are absent.
+  // Names of the expected files that are absent (a batch folder, one with
+  // sweep.toml, expects its reports).
   std::vector<std::string> missing() const;
 
  private:

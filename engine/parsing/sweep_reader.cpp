@@ -93,7 +93,9 @@ std::string resolve(const std::string& sweep_file, const std::string& project) {
 
 }  // namespace
 
-Sweep read_sweep_text(const std::string& text, const std::string& file) {
+namespace {
+
+Sweep parse_sweep(const std::string& text, const std::string& file, bool check_projects) {
   const toml::table root_table = parse_toml_text(text, file);
   TomlTable root(root_table, file, "");
   Sweep s;
@@ -111,7 +113,7 @@ Sweep read_sweep_text(const std::string& text, const std::string& file) {
   for (const std::string& p : projects) {
     const std::string path = resolve(file, p);
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec))
+    if (check_projects && !fs::is_regular_file(path, ec))
       b.fail("projects",
              fmt::format("no project file '{}' (paths are relative to the sweep file)", path));
     for (const std::string& seen : s.projects)
@@ -192,12 +194,26 @@ Sweep read_sweep_text(const std::string& text, const std::string& file) {
   return s;
 }
 
-Sweep read_sweep(const std::string& file) {
+std::string sweep_file_text(const std::string& file) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw UserError(file + ": no such sweep file");
   std::ostringstream text;
   text << std::ifstream(file).rdbuf();
-  return read_sweep_text(text.str(), file);
+  return text.str();
+}
+
+}  // namespace
+
+Sweep read_sweep_text(const std::string& text, const std::string& file) {
+  return parse_sweep(text, file, true);
+}
+
+Sweep read_sweep(const std::string& file) {
+  return read_sweep_text(sweep_file_text(file), file);
+}
+
+Sweep read_sweep_record(const std::string& file) {
+  return parse_sweep(sweep_file_text(file), file, false);
 }
 
 std::string project_with_settings(const std::string& project_file, const SweepSettings& set) {

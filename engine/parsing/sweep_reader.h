@@ -15,6 +15,12 @@ namespace squama {
 Sweep read_sweep(const std::string& file);
 Sweep read_sweep_text(const std::string& text, const std::string& file);
 
+// The copy of the sweep a batch keeps in its folder (OUT/sweep.toml), read
+// with the same checks except that project files need not exist: its paths
+// are relative to the original sweep file's folder, and only their file
+// stems (the runs' folders) matter here.
+Sweep read_sweep_record(const std::string& file);
+
 // The project file's text with every `set` applied (tables created as
 // needed), as TOML. Throws UserError naming the project file when a key
 // names a table, or a value where a table is needed.

@@ -225,3 +225,39 @@ TEST_CASE("gui: the editor shows the fields of the project's task, and an edit t
   CHECK(find("arrival radius m"));
   CHECK(gui::simulation_field_list(nav.project).front().value == &nav.project.sim.time_step);
 }
+
+TEST_CASE("gui: a batch folder lists its runs with their states, opens one and goes back") {
+  const fs::path dir = test::temp_dir("gui_batch_runs");
+  write_file_atomic(
+      dir / "sweep.toml",
+      "[batch]\nname = \"study\"\ncommand = \"codesign\"\nprojects = [\"../robot_i_nav.toml\"]\n"
+      "methods = [\"trust_region\", \"fixed_rl\"]\nseeds = [1, 2]\n");
+  const fs::path run = dir / "runs" / "robot_i_nav" / "fixed_rl_s1";
+  write_file_atomic(run / "run.json", "{\"finished\": true, \"wall_seconds\": 600.0}");
+  write_file_atomic(run / "eval.json", "{\"speed_m_s\": 0.11}");
+  write_file_atomic(run / "curves.csv", "step,reward\n0,0\n1,1\n");
+  gui::Workbench wb = gui::open_workbench(dir.string(), kScales);
+  // Save never writes into the batch folder.
+  CHECK(fs::path(wb.save_path).parent_path() != dir);
+  REQUIRE(wb.run.batch);
+  CHECK(wb.run.batch->runs.size() == 4);
+  CHECK(wb.run.batch->count(RunState::finished) == 1);
+  CHECK(wb.run.folder->missing() ==
+        std::vector<std::string>{"summary.md", "curves.csv", "significance.md"});
+  gui::OffscreenRenderer r(900, 600);
+  draw_panel(r, [&] { gui::run_panel(wb.run); });
+  // A run that starts meanwhile shows up at the next batch poll.
+  write_file_atomic(dir / "runs" / "robot_i_nav" / "trust_region_s2" / "checkpoint.json", "{}");
+  gui::poll_run(wb.run, 1e9);
+  CHECK(wb.run.batch->count(RunState::partial) == 1);
+  gui::open_batch_run(wb.run, 2);  // fixed_rl seed 1
+  CHECK(wb.run.folder->dir() == run);
+  CHECK(wb.run.parent_batch == dir.string());
+  REQUIRE(wb.run.folder->curves.table);
+  CHECK_FALSE(wb.run.batch);
+  gui::Image img = draw_panel(r, [&] { gui::run_panel(wb.run); });
+  CHECK(count_near(img, scene::palette::series(0), 30) > 100);  // the run's own curve
+  gui::open_run(wb.run, wb.run.parent_batch);
+  REQUIRE(wb.run.batch);
+  CHECK(wb.run.parent_batch.empty());
+}
