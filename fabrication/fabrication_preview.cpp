@@ -40,10 +40,12 @@ bool name_from_bom(std::vector<NamedMesh>& parts, const fs::path& bom_file) {
 PartKind part_kind(const std::string& name) {
   if (ends_with(name, "_chassis")) return PartKind::chassis;
   if (ends_with(name, "_bottom_panel") || ends_with(name, "_upper_panel") ||
-      ends_with(name, "_top_cover") || name.find("_servo_cap") != std::string::npos)
+      ends_with(name, "_top_cover") || ends_with(name, "_lid") ||
+      name.find("_servo_cap") != std::string::npos)
     return PartKind::panel;
   if (ends_with(name, "_body")) return PartKind::body;
-  if (ends_with(name, "_horn_adapter") || name.find("_spacer_") != std::string::npos)
+  if (ends_with(name, "_horn_adapter") || name.find("_spacer_") != std::string::npos ||
+      ends_with(name, "_leg") || ends_with(name, "_retainer"))
     return PartKind::adapter;
   if (name.find("_scale_") != std::string::npos) return PartKind::scale;
   if (name.rfind("servo_", 0) == 0) return PartKind::servo;
@@ -103,7 +105,11 @@ std::vector<NamedMesh> parts_of_link(const Project& project, const std::string& 
   if (index < 0) throw UserError("no link named '" + link + "' in project '" + project.name + "'");
   std::vector<std::string> prefixes = {link + "_"};
   for (const Joint& j : project.joints) {
-    if (j.parent == index) prefixes.push_back("servo_" + j.name);
+    if (j.parent == index) {
+      prefixes.push_back("servo_" + j.name);
+      prefixes.push_back(j.name + "_leg");  // a robot on legs: the body's legs and retainers
+      prefixes.push_back(j.name + "_retainer");
+    }
     if (j.child == index) {
       prefixes.push_back(j.name + "_horn_adapter");
       prefixes.push_back(j.name + "_spacer_");
@@ -130,8 +136,10 @@ std::vector<NamedMesh> exploded(std::vector<NamedMesh> meshes, double gap_mm) {
       level = 2;
     else if (ends_with(m.name, "_upper_panel"))
       level = 3;
-    else if (ends_with(m.name, "_top_cover"))
+    else if (ends_with(m.name, "_top_cover") || ends_with(m.name, "_lid"))
       level = 4;
+    else if (ends_with(m.name, "_retainer"))
+      level = -2;
     else if (m.name.find("_servo_cap") != std::string::npos)
       level = 5;
     else if (m.name.find("_spacer_") != std::string::npos)

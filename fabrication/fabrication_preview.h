@@ -17,7 +17,8 @@ enum class PartKind { chassis, panel, body, adapter, scale, servo, other };
 
 // By the names fabricate() gives: "<link>_chassis", "<link>_bottom_panel",
 // "<link>_upper_panel", "<link>_top_cover", "<link>_body", "<link>_scale_<n>",
-// "<joint>_horn_adapter", "<joint>_spacer_<k>", "servo_<joint>".
+// "<joint>_horn_adapter", "<joint>_spacer_<k>", "servo_<joint>"; on legs
+// "<body>_lid", "<joint>_leg", "<joint>_retainer".
 PartKind part_kind(const std::string& name);
 scene::Color part_color(PartKind kind);
 
@@ -31,15 +32,17 @@ std::vector<NamedMesh> generate_assembly(const Project& project, const ScaleLibr
 
 std::vector<scene::MeshPart> preview_parts(const std::vector<NamedMesh>& meshes);
 
-// The parts of one link: its stack and scales, the servos it seats and the
-// adapter parts of the joint it hangs from. UserError naming the link when
+// The parts of one link: its stack and scales, the servos it seats (and on
+// legs the legs and retainers holding them) and the adapter parts of the
+// joint it hangs from. UserError naming the link when
 // the project has no such link.
 std::vector<NamedMesh> parts_of_link(const Project& project, const std::string& link,
                                      const std::vector<NamedMesh>& meshes);
 
 // An exploded view: every part lifted by `gap_mm` times its level in the
-// stack (scales -1, chassis 0, bottom panel 1, body and servo 2, upper panel
-// 3, top cover 4, spacers 5, adapter 6).
+// stack (retainers -2, scales -1, chassis and legs 0, bottom panel 1, body
+// and servo 2, upper panel 3, top cover and lid 4, servo caps 5, spacers 6,
+// adapter 7).
 std::vector<NamedMesh> exploded(std::vector<NamedMesh> meshes, double gap_mm);
 
 }  // namespace squama::fab

@@ -342,13 +342,13 @@ std::vector<Vec2> clear_of_screws(std::vector<Vec2> polygon, const LinkPlan& pla
 
 RobotPlan plan_robot(const Project& p, const ChassisParams& c) {
   RobotPlan rp;
-  // The printed stack puts every link flat on the ground, servo beside servo:
-  // a hinge with a height (a board hung under a body on a leg) has no printed
-  // parts yet.
+  // The printed stack puts every link flat on the ground, servo beside servo;
+  // a robot on legs is planned by plan_legged (leg_plan.h) instead.
   if (const Joint* j = first_hinge_with_height(p))
-    throw_user_error(p.source_file, j->line, "joint '" + j->name + "'." + height_field(*j),
-                     "fabricate prints links that lie side by side on the ground; a hinge with a height (the "
-                     "anchor's third value) has no printed leg or bracket yet");
+    throw_user_error(
+        p.source_file, j->line, "joint '" + j->name + "'." + height_field(*j),
+        "a hinge with a height (the anchor's third value) hangs a board on a leg: the link stack "
+        "plans links side by side on the ground only (fabricate plans legs apart)");
   for (int j = 0; j < static_cast<int>(p.joints.size()); ++j)
     rp.joints.push_back(plan_joint(p, j, c));
   rp.links.resize(p.links.size());

@@ -96,6 +96,11 @@ TriMesh footprint_solid(const LinkPlan& plan, double z0, double z1, const Chassi
 }
 
 TriMesh bottom_panel_mesh(const ChassisLayout& lay, const LinkPlan& plan, const ChassisParams& c) {
+  return flange_cover_mesh(lay, plan, kMiddleLayer, c);
+}
+
+TriMesh flange_cover_mesh(const ChassisLayout& lay, const LinkPlan& plan, Seating seating,
+                          const ChassisParams& c) {
   const double z0 = plan.z.chassis_top, z1 = plan.z.bottom_top;
   TriMesh panel = footprint_solid(plan, z0, z1, c);
   // One convex recess over every scale flange (footprint plus overhang, 0.2 mm
@@ -119,7 +124,7 @@ TriMesh bottom_panel_mesh(const ChassisLayout& lay, const LinkPlan& plan, const 
   if (recess.size() >= 3)
     panel = mesh_difference(panel, prism_mesh(drop_collinear(recess, 1e-5), z0 - kOvershoot,
                                               z0 + c.scale_flange + 0.2e-3));
-  return stack_part(plan, std::move(panel), servo_cutters(plan, z0, z1), z0, z1, kMiddleLayer,
+  return stack_part(plan, std::move(panel), servo_cutters(plan, z0, z1), z0, z1, seating,
                     c.screw_hole_diameter, c);
 }
 

@@ -48,6 +48,11 @@ inline constexpr Seating kTopLayer{false, true};    // the top cover
 // part too, so a union with it shares no face), without their screw bores.
 TriMesh alignment_rings(const LinkPlan& plan, double z1, const ChassisParams& params);
 
+// The bottom panel's shape from z.chassis_top to z.bottom_top, seated as
+// asked: a board on a leg (leg_plan.h) has it as its top cover.
+TriMesh flange_cover_mesh(const ChassisLayout& layout, const LinkPlan& plan, Seating seating,
+                          const ChassisParams& params);
+
 // A stack part from z0 to z1: `solid` with its rings and counterbores, minus
 // `cut` (disjoint from both) and the stack screw holes of `hole_diameter`
 // through the part and its rings.

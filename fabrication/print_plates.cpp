@@ -41,12 +41,24 @@ std::vector<PrintPlate> arrange_plates(const std::vector<PrintedPart>& parts, do
       m = at_origin(transformed(m, 0.5 * std::numbers::pi, {0, 0, 0}));
       b = bounding_box(m);
     }
-    if (b.max[0] > usable_x + 1e-9 || b.max[1] > usable_y + 1e-9)
-      throw UserError(
-          fmt::format("part '{}' is {:.1f} x {:.1f} mm and does not fit a {:.0f} x {:.0f} mm print "
-                      "bed with {:.0f} mm "
-                      "margins in either orientation; give a larger bed (--bed-mm X Y)",
-                      p.name, size_x, size_y, bed_x_mm, bed_y_mm, gap_mm));
+    auto fits = [&](const Box3& box) {
+      return box.max[0] <= usable_x + 1e-9 && box.max[1] <= usable_y + 1e-9;
+    };
+    if (!fits(b)) {  // along the bed's diagonal
+      TriMesh diagonal =
+          at_origin(transformed(at_origin(p.mesh), 0.25 * std::numbers::pi, {0, 0, 0}));
+      const Box3 db = bounding_box(diagonal);
+      if (fits(db)) {
+        m = std::move(diagonal);
+        b = db;
+      }
+    }
+    if (!fits(b))
+      throw UserError(fmt::format(
+          "part '{}' is {:.1f} x {:.1f} mm and does not fit a {:.0f} x {:.0f} mm print "
+          "bed with {:.0f} mm "
+          "margins in either orientation or along its diagonal; give a larger bed (--bed-mm X Y)",
+          p.name, size_x, size_y, bed_x_mm, bed_y_mm, gap_mm));
     for (int k = 1; k <= p.count; ++k)
       pieces.push_back(
           {p.count > 1 ? fmt::format("{}_{}", p.name, k) : p.name, m, static_cast<int>(i), b});

@@ -1,7 +1,8 @@
 // Print plates: every printed part, as many copies as the robot needs, laid
 // out on beds of a given size so a slicer prints them without arranging
 // (plates/plate_<k>.3mf). Shelf packing of the parts' bounding boxes, tallest
-// rows first; a part turns a quarter when that is what makes it fit.
+// rows first; a part turns a quarter when that is what makes it fit, or an
+// eighth when only the bed's diagonal holds it (a long ski board).
 #pragma once
 
 #include <string>
@@ -24,7 +25,7 @@ struct PrintPlate {
 };
 
 // Throws UserError naming the part when one does not fit the bed in either
-// orientation. Sizes in millimetres.
+// orientation or along its diagonal. Sizes in millimetres.
 std::vector<PrintPlate> arrange_plates(const std::vector<PrintedPart>& parts, double bed_x_mm,
                                        double bed_y_mm, double gap_mm);
 

@@ -133,13 +133,6 @@ def main():
         if design:
             cmd += ["--design", design]
         r = subprocess.run(cmd, capture_output=True, text=True)
-        if r.returncode == 2 and "has no printed leg or bracket yet" in r.stderr:
-            # A robot standing on legs (ski.toml): fabricate refuses it by design,
-            # with a located message and nothing written.
-            if os.path.exists(out):
-                problems.append(f"{project}: refused, but wrote {out}")
-            print(f"{project}: not fabricable (legs), refused with exit 2 as documented")
-            continue
         if r.returncode != 0:
             problems.append(f"{project}: fabricate exited {r.returncode}: {r.stderr.strip()[-300:]}")
             continue

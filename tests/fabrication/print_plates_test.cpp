@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <map>
 
 #include "fabrication/mesh_primitives.h"
@@ -67,4 +68,20 @@ TEST_CASE(
   CHECK_THAT(test::error_of([&] { arrange_plates(huge, 220, 220, 5); }),
              Catch::Contains("part 'huge_chassis' is 300.0 x 30.0 mm") &&
                  Catch::Contains("220 x 220 mm print bed") && Catch::Contains("--bed-mm"));
+}
+
+TEST_CASE(
+    "print plates: a part longer than the bed but not its diagonal lies across it, inside the "
+    "margins") {
+  // A 240 x 40 mm ski board on a 220 x 220 mm bed: 198 mm square turned an eighth.
+  const std::vector<PrintedPart> board = {{"board", box_mesh({-120, -20, 0}, {120, 20, 3}), 1}};
+  const std::vector<PrintPlate> plates = arrange_plates(board, 220, 220, 5);
+  REQUIRE(plates.size() == 1);
+  const Box3 b = bounding_box(plates[0].parts[0].mesh);
+  CHECK(b.min[0] >= 5 - 1e-9);
+  CHECK(b.min[1] >= 5 - 1e-9);
+  CHECK(b.max[0] <= 215 + 1e-9);
+  CHECK(b.max[1] <= 215 + 1e-9);
+  CHECK(b.max[0] - b.min[0] == Approx(280 / std::sqrt(2.0)));
+  CHECK(signed_volume(plates[0].parts[0].mesh) == Approx(240 * 40 * 3));
 }
