@@ -13,6 +13,7 @@
 #include "fabrication/mesh_primitives.h"
 #include "fabrication/mesh_validity.h"
 #include "fabrication/part_files.h"
+#include "fabrication/ski_robot.h"
 #include "test_paths.h"
 
 using namespace squama;
@@ -20,13 +21,7 @@ using namespace squama::fab;
 
 namespace {
 
-struct Ski {
-  ScaleLibrary scales = ScaleLibrary::load(test::source_dir() / "scales");
-  Project project = read_project(test::project_path("ski.toml").string(), scales);
-  ChassisParams params;
-  LeggedPlan plan = plan_legged(project, params);
-  const Link& body() const { return project.links[plan.body.link]; }
-};
+using test_ski::Ski;
 
 const Ski& ski() {
   static const Ski s;

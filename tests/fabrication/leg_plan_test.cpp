@@ -8,20 +8,13 @@
 #include <string>
 
 #include "engine/parsing/project_reader.h"
+#include "fabrication/ski_robot.h"
 #include "test_paths.h"
 
 using namespace squama;
 using namespace squama::fab;
 
-namespace {
-
-struct Ski {
-  ScaleLibrary scales = ScaleLibrary::load(test::source_dir() / "scales");
-  Project project = read_project(test::project_path("ski.toml").string(), scales);
-  ChassisParams params;
-};
-
-}  // namespace
+using test_ski::Ski;
 
 TEST_CASE(
     "leg plan: the ski robot's legs reach from the body's floor to its boards, servo axes on the "
