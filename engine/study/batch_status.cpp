@@ -26,7 +26,8 @@ BatchStatus read_batch_status(const fs::path& dir) {
                     dir.string() + "` starts one");
   const Sweep sweep = read_sweep_record((dir / "sweep.toml").string());
   const std::vector<BatchRun> planned = plan_batch(sweep, dir.string());
-  const std::vector<RunResult> results = collect_results(sweep, planned);
+  // The workbench re-reads this every 2 s: no learning curves, which it does not list.
+  const std::vector<RunResult> results = collect_results(sweep, planned, false);
   BatchStatus s;
   s.dir = dir.string();
   s.name = sweep.name;

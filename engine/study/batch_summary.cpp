@@ -67,7 +67,8 @@ std::string p_text(double p) {
 
 }  // namespace
 
-std::vector<RunResult> collect_results(const Sweep& s, const std::vector<BatchRun>& runs) {
+std::vector<RunResult> collect_results(const Sweep& s, const std::vector<BatchRun>& runs,
+                                       bool curves) {
   std::vector<RunResult> out;
   for (const BatchRun& b : runs) {
     RunResult r;
@@ -86,7 +87,7 @@ std::vector<RunResult> collect_results(const Sweep& s, const std::vector<BatchRu
     r.metric = number_or_nan(final, s.metric);
     if (!final.is_object()) r.finished = false;
     std::error_code ec;
-    if (fs::is_regular_file(dir / "design_history.csv", ec)) {
+    if (curves && fs::is_regular_file(dir / "design_history.csv", ec)) {
       try {
         const CsvTable t = read_csv((dir / "design_history.csv").string());
         const int steps = t.column("control_steps"), y = t.column(s.curve);

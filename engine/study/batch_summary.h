@@ -32,8 +32,10 @@ struct RunResult {
 };
 
 // Reads every run's run.json, eval.json (codesign) or best_design.json
-// (design) and design_history.csv. Missing files leave a run unfinished.
-std::vector<RunResult> collect_results(const Sweep& sweep, const std::vector<BatchRun>& runs);
+// (design) and, with `curves`, design_history.csv. Missing files leave a run
+// unfinished.
+std::vector<RunResult> collect_results(const Sweep& sweep, const std::vector<BatchRun>& runs,
+                                       bool curves = true);
 
 std::string summary_csv(const Sweep& sweep, const std::vector<RunResult>& results);
 std::string summary_markdown(const Sweep& sweep, const std::vector<RunResult>& results);
