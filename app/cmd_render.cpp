@@ -91,10 +91,16 @@ void add_render_command(CLI::App& app) {
          "body and servo, upper panel, top cover, spacers, adapter) lifted this many mm above "
          "the one below")
       ->check(CLI::Range(0.0, 500.0));
-  cmd->add_option(
-      "--policy", q.policy_file,
-      "Simulation views of a point-navigation project: the policy that drives it (default: "
-      "RUN/policy.json; without one, zero actions)");
+  cmd->add_option("--policy", q.policy_file,
+                  "Simulation views of a policy task (point navigation, delivery, ski): the policy "
+                  "that drives it (default: "
+                  "RUN/policy.json; without one, zero actions)");
+  cmd->add_option("--seed", q.seed,
+                  "Live simulation of a policy task: the seed of its targets or object (as `squama "
+                  "eval --seed`; default 1)");
+  cmd->add_option("--episode", q.episode,
+                  "Live simulation of a policy task: start as episode K of `squama eval --seed` "
+                  "(default 0)");
   cmd->add_option("--scales", q.scales_dir, "Scale library directory (default: shipped scales/)");
   cmd->add_option("--width", o->width, "Image width, pixels")->check(CLI::Range(16, 8192));
   cmd->add_option("--height", o->height, "Image height, pixels")->check(CLI::Range(16, 8192));

@@ -101,7 +101,10 @@ ViewInputs load_view_inputs(const ViewRequest& q) {
 SimulationFrames::SimulationFrames(const ViewInputs& in) : in_(in) {
   if (in.trajectory) return;
   model_ = std::make_unique<SimModel>(in.project, in.scales);
-  run_ = std::make_unique<LiveRun>(*model_, LiveRunOptions{}, in.policy);
+  LiveRunOptions options;
+  options.seed = in.request.seed;
+  options.episode = in.request.episode;
+  run_ = std::make_unique<LiveRun>(*model_, options, in.policy);
 }
 
 SimulationFrames::~SimulationFrames() = default;

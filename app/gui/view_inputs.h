@@ -3,6 +3,7 @@
 // optional design file, trajectory and CSV; and the scene of each view.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,6 +34,10 @@ struct ViewRequest {
   std::string policy_file;  // point navigation: default RUN/policy.json when present
   std::optional<double> time;
   double explode_mm = 0.0;  // fabrication view: lift each stack level by this much (exploded view)
+  // Live simulation of a policy task: the start of episode `episode` of
+  // `squama eval --seed seed` (targets, the delivery object).
+  std::uint64_t seed = 1;
+  std::uint64_t episode = 0;
 };
 
 struct ViewInputs {

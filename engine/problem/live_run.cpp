@@ -25,6 +25,7 @@ LiveRun::LiveRun(const SimModel& model, LiveRunOptions options, ActionRule polic
     } else {
       auto delivery = std::make_unique<Delivery>(model, design);
       phased_ = delivery.get();
+      delivery_ = delivery.get();
       task_ = std::move(delivery);
     }
     policy_ = std::move(policy);
@@ -54,13 +55,14 @@ const char* LiveRun::controller() const {
 
 void LiveRun::reset() {
   if (task_) {
-    rng_ = Rng(options_.seed, 0);
+    rng_ = Rng(options_.seed, options_.episode);
     task_->reset(rng_);
     phase_ = 0;
   } else {
     sim_->reset();
   }
   sim_goal_ = 0.0;
+  delivered_at_ = -1.0;
   history_.clear();
   error_.clear();
   playing_ = false;
@@ -84,6 +86,7 @@ void LiveRun::record() {
     f.targets_reached = nav_->nav_metrics().targets_reached;
   }
   if (ski_) f.targets.push_back(ski_->target());
+  f.delivered_at = delivered_at_;
   sim.object_poses(f.objects);
   const std::vector<ContactPoint>& contacts = sim.model().contacts();
   const int n = sim.model().link_count();
@@ -116,6 +119,7 @@ void LiveRun::physics_step() {
       // object stays where it is while the robot goes on.
       phased_->finish_step(rng_);
       phase_ = 0;
+      if (delivery_ && delivery_->delivered() && delivered_at_ < 0) delivered_at_ = sim().time();
     }
     return;
   }
@@ -178,6 +182,15 @@ std::vector<Vec2> LiveRun::com_trace() const {
   std::vector<Vec2> out;
   out.reserve(cursor_ + 1);
   for (size_t i = 0; i <= cursor_; ++i) out.push_back(history_[i].com);
+  return out;
+}
+
+std::vector<std::vector<Vec2>> LiveRun::object_traces() const {
+  std::vector<std::vector<Vec2>> out(history_[cursor_].objects.size());
+  for (auto& trace : out) trace.reserve(cursor_ + 1);
+  for (size_t i = 0; i <= cursor_; ++i)
+    for (size_t k = 0; k < out.size() && k < history_[i].objects.size(); ++k)
+      out[k].push_back(history_[i].objects[k].origin());
   return out;
 }
 

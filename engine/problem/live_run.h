@@ -43,6 +43,7 @@ struct LiveFrame {
   std::vector<ContactForce> forces;  // model().contacts() order
   std::vector<Vec2> targets;         // task targets (empty for open-loop gaits)
   int targets_reached = 0;           // point navigation: arrivals so far
+  double delivered_at = -1.0;  // delivery: s, when the object first reached the zone (< 0: not yet)
 };
 
 struct LiveRunOptions {
@@ -50,6 +51,9 @@ struct LiveRunOptions {
   double speed = 1.0;            // simulated seconds per wall second
   size_t history_frames = 4000;  // oldest frames are dropped beyond this
   std::uint64_t seed = 1;        // point navigation: target placement; delivery: the object's
+  // The task is reset from Rng(seed, episode): the same start as episode
+  // `episode` of `squama eval --seed seed` (evaluate() seeds episode k so).
+  std::uint64_t episode = 0;
 };
 
 class LiveRun {
@@ -94,6 +98,8 @@ class LiveRun {
   void scrub_to_time(double t);
   // COM path from the oldest kept frame up to the shown one.
   std::vector<Vec2> com_trace() const;
+  // Each object's path (its frame origin), over the same frames.
+  std::vector<std::vector<Vec2>> object_traces() const;
   // Time of the simulator (the newest frame).
   double sim_time() const { return sim().time(); }
 
@@ -109,6 +115,8 @@ class LiveRun {
   PhasedTask* phased_ = nullptr;          // task_ stepped in phases
   PointNavigation* nav_ = nullptr;        // task_ when it is point navigation (its target)
   Ski* ski_ = nullptr;                    // task_ when it is skiing (its target)
+  Delivery* delivery_ = nullptr;          // task_ when it is delivery
+  double delivered_at_ = -1.0;            // s, first arrival in the zone (< 0: not yet)
   ActionRule policy_;
   Rng rng_;
   int phase_ = 0;  // physics steps into the current control step

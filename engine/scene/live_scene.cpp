@@ -28,11 +28,16 @@ double force_arrow_scale(const Project& p) {
 
 namespace {
 
-RobotOverlay live_overlay(const Project& p, const LiveFrame& f, const std::vector<Vec2>& com_trace) {
+RobotOverlay live_overlay(const Project& p, const LiveFrame& f, const std::vector<Vec2>& com_trace,
+                          std::vector<std::vector<Vec2>> object_traces) {
   RobotOverlay overlay;
   overlay.title = fmt::format("{}  t = {:.2f} s", p.name, f.t);
   if (p.task.type == TaskType::point_navigation)
     overlay.title += fmt::format("  targets reached: {}", f.targets_reached);
+  if (p.task.type == TaskType::delivery)
+    overlay.title += f.delivered_at >= 0 ? fmt::format("  delivered at {:.1f} s", f.delivered_at)
+                                         : std::string("  not delivered");
+  overlay.object_traces = std::move(object_traces);
   overlay.traces.push_back(com_trace);
   overlay.metres_per_newton = force_arrow_scale(p);
   for (const ContactForce& c : f.forces) overlay.forces.push_back({c.at, c.force});
@@ -45,21 +50,25 @@ RobotOverlay live_overlay(const Project& p, const LiveFrame& f, const std::vecto
 
 }  // namespace
 
-Scene live_frame_scene(const Project& p, const LiveFrame& f, const std::vector<Vec2>& com_trace) {
-  return scene_from_poses(p, f.links, live_overlay(p, f, com_trace));
+Scene live_frame_scene(const Project& p, const LiveFrame& f, const std::vector<Vec2>& com_trace,
+                       std::vector<std::vector<Vec2>> object_traces) {
+  return scene_from_poses(p, f.links, live_overlay(p, f, com_trace, std::move(object_traces)));
 }
 
 Scene live_frame_scene3d(const Project& p, const LiveFrame& f, const std::vector<Vec2>& com_trace,
-                         const OrbitCamera& camera) {
-  return robot3d_scene(p, f.bodies, live_overlay(p, f, com_trace), camera);
+                         const OrbitCamera& camera, std::vector<std::vector<Vec2>> object_traces) {
+  return robot3d_scene(p, f.bodies, live_overlay(p, f, com_trace, std::move(object_traces)),
+                       camera);
 }
 
 Scene live_run_scene(const LiveRun& run) {
-  return live_frame_scene(run.model().project(), run.current(), run.com_trace());
+  return live_frame_scene(run.model().project(), run.current(), run.com_trace(),
+                          run.object_traces());
 }
 
 Scene live_run_scene3d(const LiveRun& run, const OrbitCamera& camera) {
-  return live_frame_scene3d(run.model().project(), run.current(), run.com_trace(), camera);
+  return live_frame_scene3d(run.model().project(), run.current(), run.com_trace(), camera,
+                            run.object_traces());
 }
 
 namespace {

@@ -17,9 +17,14 @@ namespace squama::scene {
 // draws as 40% of the mean link length.
 double force_arrow_scale(const Project& project);
 
-Scene live_frame_scene(const Project& project, const LiveFrame& frame, const std::vector<Vec2>& com_trace);
-Scene live_frame_scene3d(const Project& project, const LiveFrame& frame, const std::vector<Vec2>& com_trace,
-                         const OrbitCamera& camera);
+// `object_traces`: the objects' paths (LiveRun::object_traces), drawn in
+// the object colour.
+Scene live_frame_scene(const Project& project, const LiveFrame& frame,
+                       const std::vector<Vec2>& com_trace,
+                       std::vector<std::vector<Vec2>> object_traces = {});
+Scene live_frame_scene3d(const Project& project, const LiveFrame& frame,
+                         const std::vector<Vec2>& com_trace, const OrbitCamera& camera,
+                         std::vector<std::vector<Vec2>> object_traces = {});
 
 // The shown frame of `run` with its COM trace.
 Scene live_run_scene(const LiveRun& run);

@@ -194,6 +194,9 @@ Scene robot3d_scene(const Project& p, const std::vector<LinkPose3>& bodies, cons
   }
   for (const auto& trace : overlay.traces)
     if (trace.size() > 1) add_ground_polyline(s, cam, ground, trace, palette::trace, 1.5f, false);
+  for (const auto& trace : overlay.object_traces)
+    if (trace.size() > 1)
+      add_ground_polyline(s, cam, ground, trace, palette::object_outline, 2.0f, false);
   for (Vec2 t : overlay.targets) {
     std::vector<Vec2> ring;
     for (int k = 0; k < kCircleSegments; ++k) {

@@ -117,6 +117,8 @@ Scene scene_from_poses(const Project& p, const std::vector<LinkPose>& poses,
   }
   for (const auto& trace : overlay.traces)
     if (trace.size() > 1) s.polylines.push_back({trace, palette::trace, 1.5f});
+  for (const auto& trace : overlay.object_traces)
+    if (trace.size() > 1) s.polylines.push_back({trace, palette::object_outline, 2.0f});
   for (const ForceArrow& f : overlay.forces)
     s.arrows.push_back({f.at, f.at + overlay.metres_per_newton * f.force, palette::force});
   for (Vec2 t : overlay.targets)

@@ -28,6 +28,7 @@ struct RobotOverlay {
   double target_radius = 0.02;            // m
   bool link_labels = true;
   std::vector<LinkPose> objects;  // per [[world.object]] its frame's pose; empty: the initial poses
+  std::vector<std::vector<Vec2>> object_traces;  // objects' paths, m (drawn in the object colour)
 };
 
 // `poses` holds one pose per link of `project` (same order); the design

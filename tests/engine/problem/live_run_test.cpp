@@ -228,6 +228,64 @@ TEST_CASE("live run: delivery plays the task exactly as the environment steps it
   CHECK(live.current().targets.empty());  // the zone is drawn from the project, not as a target
 }
 
+TEST_CASE("live run: episode K at seed S starts and plays as episode K of evaluate() at seed S") {
+  const Project p = test::shipped_project("robot_s_push_capsule.toml");
+  SimModel model(p, library());
+  Delivery env(model, p.design.orientation);
+  const int na = env.action_size();
+  ActionRule rule = [na, links = model.link_count(), joints = model.joint_count()](const double* obs, double* a) {
+    const double bearing = obs[2 * links + 2 * joints + 1];
+    for (int j = 0; j < na; ++j) a[j] = std::tanh(2.0 * bearing + 0.3 * j);
+  };
+  const int episode = 2, steps = 5;
+  Vec2 start, object_after;
+  LinkPose head_after;
+  evaluate(env, rule, episode + 1, 9, [&](int k, int step, const Environment&) {
+    if (k != episode) return;
+    if (step == -1) start = env.object_position();
+    if (step == steps - 1) {
+      object_after = env.object_position();
+      std::vector<LinkPose> poses;
+      env.simulator().link_poses(poses);
+      head_after = poses[0];
+    }
+  });
+  LiveRunOptions options;
+  options.seed = 9;
+  options.episode = episode;
+  LiveRun live(model, options, rule);
+  CHECK(live.frame(0).objects[0].origin() == start);
+  live.simulate_to(steps * env.control_period());
+  CHECK(live.current().links[0] == head_after);
+  CHECK(live.current().objects[0].origin() == object_after);
+  // Another episode starts elsewhere.
+  options.episode = 0;
+  LiveRun other(model, options, rule);
+  CHECK_FALSE(other.frame(0).objects[0].origin() == start);
+}
+
+TEST_CASE("live run: a delivery records when the object reached the zone, and the object's path") {
+  Project p = test::shipped_project("robot_s_push_capsule.toml");
+  SimModel undelivered(p, library());
+  LiveRun far(undelivered, {}, nullptr);
+  far.simulate_to(2.0);
+  CHECK(far.current().delivered_at < 0);
+  CHECK_THAT(scene::live_run_scene(far).title, Catch::Contains("not delivered"));
+  p.task.delivery.zone_radius = 5.0;  // the object starts inside: delivered after the first control step
+  SimModel model(p, library());
+  LiveRun live(model, {}, nullptr);
+  CHECK(live.current().delivered_at < 0);
+  live.simulate_to(2.0);
+  CHECK(live.current().delivered_at == Approx(Delivery(model, p.design.orientation).control_period()));
+  CHECK_THAT(scene::live_run_scene(live).title, Catch::Contains("delivered at 0.5 s"));
+  const std::vector<std::vector<Vec2>> traces = live.object_traces();
+  REQUIRE(traces.size() == 1);
+  CHECK(traces[0].size() == live.frame_count());
+  CHECK(traces[0].front() == live.frame(0).objects[0].origin());
+  live.reset();
+  CHECK(live.current().delivered_at < 0);
+}
+
 TEST_CASE("live run: a ski project plays its task, with the stop target placed from the body's start") {
   const Project p = test::shipped_project("ski.toml");
   SimModel model(p, test::shipped_scales());
