@@ -3,6 +3,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/gui/view_panel.h"
@@ -15,13 +16,17 @@
 namespace squama::gui {
 
 void sync_live_simulation(LiveSimulation& sim, const Project& project, const ScaleLibrary& scales) {
-  if (sim.built_from == project && sim.built_policy == sim.policy_file && (sim.run || !sim.build_error.empty()))
+  if (sim.built_from == project && sim.built_policy == sim.policy_file &&
+      sim.built_seed == sim.seed && sim.built_episode == sim.episode &&
+      (sim.run || !sim.build_error.empty()))
     return;
   const bool was_playing = sim.run && sim.run->playing();
   sim.run.reset();
   sim.model.reset();
   sim.built_from = project;
   sim.built_policy = sim.policy_file;
+  sim.built_seed = sim.seed;
+  sim.built_episode = sim.episode;
   sim.build_error.clear();
   try {
     ActionRule policy;
@@ -31,6 +36,8 @@ void sync_live_simulation(LiveSimulation& sim, const Project& project, const Sca
     LiveRunOptions options;
     options.frame_dt = 1.0 / 60.0;
     options.speed = sim.speed;
+    options.seed = static_cast<std::uint64_t>(sim.seed);
+    options.episode = static_cast<std::uint64_t>(sim.episode);
     sim.run = std::make_unique<LiveRun>(*sim.model, options, policy);
     sim.run->set_playing(was_playing);
   } catch (const UserError& e) {
@@ -92,6 +99,14 @@ void view_and_policy_controls(LiveSimulation& sim, const Project& project) {
   if (ImGui::Button("Load policy")) sim.policy_file = sim.policy_input;
   ImGui::SameLine();
   if (ImGui::Button("None")) sim.policy_file.clear(), sim.policy_input.clear();
+  // The start of episode K of `squama eval --seed S` (targets, the object).
+  ImGui::SetNextItemWidth(110);
+  ImGui::InputInt("seed##episode", &sim.seed);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(110);
+  ImGui::InputInt("episode", &sim.episode);
+  sim.seed = std::max(sim.seed, 0);
+  sim.episode = std::max(sim.episode, 0);
 }
 
 }  // namespace
@@ -120,7 +135,9 @@ void simulation_panel(LiveSimulation& sim, const Project& project, const ScaleLi
   sim.run->set_frame_dt(ImGui::GetIO().DeltaTime);
   sim.run->tick();
   transport_controls(sim);
-  ImGui::TextDisabled("grey: COM path, red: friction per contact point, green: target (%s)", sim.run->controller());
+  ImGui::TextDisabled("grey: COM path, red: friction per contact point, green: %s (%s)",
+                      project.task.type == TaskType::delivery ? "zone, brown: object path" : "target",
+                      sim.run->controller());
   if (in_3d) {
     ImGui::TextDisabled("drag: orbit, wheel: zoom");
     orbit_canvas("##simulation3d", sim.orbit,

@@ -32,11 +32,14 @@ struct LiveSimulation {
   // 0: the project's mode decides (3D for contact mode), 1: top view, 2: 3D.
   int view = 0;
   OrbitState orbit;
+  // A policy task starts as episode `episode` of `squama eval --seed seed`.
+  int seed = 1, episode = 0;
+  int built_seed = 1, built_episode = 0;
 };
 
-// Makes `sim` simulate `project` with sim.policy_file (a no-op when it
-// already does). A policy that cannot be read or does not fit the robot
-// leaves sim.build_error set and no run.
+// Makes `sim` simulate `project` with sim.policy_file from episode
+// (sim.seed, sim.episode) (a no-op when it already does). A policy that cannot be read or does not
+// fit the robot leaves sim.build_error set and no run.
 void sync_live_simulation(LiveSimulation& sim, const Project& project, const ScaleLibrary& scales);
 // Whether the panel shows the 3D view for `project`.
 bool shows_3d(const LiveSimulation& sim, const Project& project);

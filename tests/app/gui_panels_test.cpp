@@ -120,6 +120,13 @@ TEST_CASE("gui: point navigation runs a loaded policy live and draws the target"
   for (int i = 0; i < 40; ++i) img = r.render_ui([&] { gui::draw_workbench(wb); });
   CHECK(wb.simulation.run->current().targets.size() == 1);
   CHECK(count_near(img, scene::palette::target, 30) > 20);
+  // Another episode restarts the run from its own first target.
+  const Vec2 first = wb.simulation.run->frame(0).targets.at(0);
+  wb.simulation.episode = 4;
+  r.render_ui([&] { gui::draw_workbench(wb); });
+  REQUIRE(wb.simulation.run);
+  CHECK(wb.simulation.run->options().episode == 4);
+  CHECK_FALSE(wb.simulation.run->frame(0).targets.at(0) == first);
   // Another robot's policy is refused, naming the file; no simulation runs.
   write_policy(dir / "other.json", 10, 1, 4);
   wb.simulation.policy_file = (dir / "other.json").string();
