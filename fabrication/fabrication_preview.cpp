@@ -1,6 +1,7 @@
 #include "fabrication/fabrication_preview.h"
 
 #include <algorithm>
+#include <set>
 
 #include "engine/io/json_file.h"
 #include "engine/scene/palette.h"
@@ -126,9 +127,14 @@ std::vector<NamedMesh> parts_of_link(const Project& project, const std::string& 
 }
 
 std::vector<NamedMesh> exploded(std::vector<NamedMesh> meshes, double gap_mm) {
+  std::set<std::string> legs;  // names of the servos that hang in a leg's cradle
+  for (const NamedMesh& m : meshes)
+    if (ends_with(m.name, "_leg")) legs.insert("servo_" + m.name.substr(0, m.name.size() - 4));
   for (NamedMesh& m : meshes) {
     double level = 0;
-    if (m.name.find("_scale_") != std::string::npos)
+    if (legs.count(m.name))
+      level = -1;  // slides up into the upside-down cradle, above its retainer
+    else if (m.name.find("_scale_") != std::string::npos)
       level = -1;
     else if (ends_with(m.name, "_bottom_panel"))
       level = 1;

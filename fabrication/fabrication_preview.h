@@ -40,9 +40,9 @@ std::vector<NamedMesh> parts_of_link(const Project& project, const std::string& 
                                      const std::vector<NamedMesh>& meshes);
 
 // An exploded view: every part lifted by `gap_mm` times its level in the
-// stack (retainers -2, scales -1, chassis and legs 0, bottom panel 1, body
-// and servo 2, upper panel 3, top cover and lid 4, servo caps 5, spacers 6,
-// adapter 7).
+// stack (retainers -2, scales and a leg's servo -1, chassis and legs 0,
+// bottom panel 1, body and servo 2, upper panel 3, top cover and lid 4, servo
+// caps 5, spacers 6, adapter 7).
 std::vector<NamedMesh> exploded(std::vector<NamedMesh> meshes, double gap_mm);
 
 }  // namespace squama::fab

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <map>
 #include <set>
 #include <tuple>
 
@@ -104,4 +105,23 @@ TEST_CASE(
     if (mid[i].name == "neck_horn_adapter") CHECK(lift == Approx(70.0));
     if (mid[i].name == "mid_scale_1") CHECK(lift == Approx(-10.0));
   }
+}
+
+TEST_CASE(
+    "fabrication preview: exploded, a servo that hangs in a leg's cradle sits between the retainer "
+    "and the leg") {
+  const TriMesh unit = box_mesh({0, 0, 0}, {1, 1, 1});
+  const std::vector<NamedMesh> parts = {{"hip_leg", unit},
+                                        {"hip_retainer", unit},
+                                        {"servo_hip", unit},
+                                        {"servo_waist", unit},
+                                        {"body_body", unit}};
+  const std::vector<NamedMesh> ex = exploded(parts, 10.0);
+  std::map<std::string, double> lift;
+  for (const NamedMesh& m : ex) lift[m.name] = bounding_box(m.mesh).min[2];
+  CHECK(lift["hip_retainer"] == Approx(-20.0));
+  CHECK(lift["servo_hip"] == Approx(-10.0));  // below its cradle, above the retainer
+  CHECK(lift["hip_leg"] == Approx(0.0).margin(1e-9));
+  CHECK(lift["servo_waist"] == Approx(20.0));  // a link stack's servo rides with the body
+  CHECK(lift["body_body"] == Approx(20.0));
 }
