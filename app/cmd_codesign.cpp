@@ -85,10 +85,14 @@ void add_codesign_command(CLI::App& app) {
     const bool writer = rank_of(c.group) == 0;  // the other ranks print nothing
     if (writer) c.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
     if (writer)
-      fmt::print(stderr, "codesign {}: {}, {} designs x {} PPO iterations + {} warm-up ({} control steps) on {} workers\n",
-                 o->project, c.method, c.designs, c.ppo_iterations_per_design, c.warmup_iterations,
-                 (static_cast<long long>(c.designs) * c.ppo_iterations_per_design + c.warmup_iterations) * c.ppo.batch(),
-                 c.workers);
+      fmt::print(
+          stderr,
+          "codesign {}: {}, {} designs x {} PPO iterations + {} warm-up ({} control steps) on {} "
+          "worker{}\n",
+          o->project, c.method, c.designs, c.ppo_iterations_per_design, c.warmup_iterations,
+          (static_cast<long long>(c.designs) * c.ppo_iterations_per_design + c.warmup_iterations) *
+              c.ppo.batch(),
+          c.workers, c.workers == 1 ? "" : "s");
     const DesignRunResult r =
         run_codesign(p, [&nav](const std::vector<double>& d) { return nav.make_env(d); }, c);
 

@@ -54,9 +54,11 @@ DesignRunResult search_into(const Setup& setup, const ScaleLibrary& scales, cons
   s.batch = method == "nlopt" ? 1 : o.batch;
   s.out_dir = dir;
   s.progress = [prefix](const std::string& line) { fmt::print(stderr, "{}{}\n", prefix, line); };
-  fmt::print(stderr, "{}design {}: {}, seed {}, {} evaluations ({}, {:.0f} s of gait each) in rounds of {} on {} workers\n",
-               prefix, o.project, method, static_cast<unsigned long long>(seed), s.evaluations,
-               s.score_name, p.sim.duration, s.batch, setup.workers);
+  fmt::print(stderr,
+             "{}design {}: {}, seed {}, {} evaluations ({}, {:.0f} s of gait each) in rounds of {} "
+             "on {} worker{}\n",
+             prefix, o.project, method, static_cast<unsigned long long>(seed), s.evaluations,
+             s.score_name, p.sim.duration, s.batch, setup.workers, setup.workers == 1 ? "" : "s");
   const DesignRunResult r = run_design_search(p, setup.objective, s);
 
   const DesignRecord& best = r.history[static_cast<size_t>(r.best)];

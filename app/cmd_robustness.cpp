@@ -59,8 +59,8 @@ void add_robustness_command(CLI::App& app) {
     r.trials = o->trials;
     r.seed = o->seed;
     r.workers = o->workers > 0 ? o->workers : default_workers();
-    fmt::print(stderr, "robustness {}: {} trials within +-{} deg on {} workers\n", o->project,
-               r.trials, o->perturb_deg, r.workers);
+    fmt::print(stderr, "robustness {}: {} trials within +-{} deg on {} worker{}\n", o->project,
+               r.trials, o->perturb_deg, r.workers, r.workers == 1 ? "" : "s");
     const RobustnessResult result = evaluate_robustness(p, scales, design, r);
     const fs::path out(o->out);
     write_file_atomic(out / "robustness.json", robustness_json(p, result, r).dump(2) + "\n");
