@@ -32,6 +32,12 @@ std::vector<double> nice_ticks(double lo, double hi, int count) {
 }
 
 std::string tick_label(double value, double step) {
+  if (step >= 1e3 && std::abs(value) < 1e15) {  // thousands and millions: "20k", "1.2M"
+    if (value == 0.0) return "0";
+    const double unit = step >= 5e5 ? 1e6 : 1e3;  // by the step alone: one unit along an axis
+    const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step / unit) + 1e-9)));
+    return fmt::format("{:.{}f}{}", value / unit, decimals, unit == 1e6 ? "M" : "k");
+  }
   double mag = std::max(std::abs(value), step);
   if (mag >= 1e5 || step < 1e-4) return fmt::format("{:.3g}", value);
   int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));

@@ -13,7 +13,8 @@ double nice_step(double raw);
 // tick is <= lo and the last >= hi.
 std::vector<double> nice_ticks(double lo, double hi, int count);
 
-// A short label for a tick value at the given step ("0.25", "1e+03", "-2").
+// A short label for a tick value at the given step ("0.25", "-2", "1e-05";
+// steps of a thousand and more in k or M: "20k", "120k", "1.5M").
 std::string tick_label(double value, double step);
 
 }  // namespace squama::scene
