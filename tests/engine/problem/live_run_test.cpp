@@ -199,16 +199,29 @@ TEST_CASE("live run: open-loop gaits are labelled and draw no target") {
   CHECK(live.current().bodies[0].p[0] == live.current().links[0].x);
 }
 
+namespace {
+
+// A fixed delivery controller: every joint driven by the object's bearing
+// (its y in the head frame) through `drive(bearing, joint)`.
+template <class Drive>
+ActionRule bearing_rule(const SimModel& model, int actions, Drive drive) {
+  return
+      [=, links = model.link_count(), joints = model.joint_count()](const double* obs, double* a) {
+        const double bearing = obs[2 * links + 2 * joints + 1];
+        for (int j = 0; j < actions; ++j) a[j] = drive(bearing, j);
+      };
+}
+
+}  // namespace
+
 TEST_CASE("live run: delivery plays the task exactly as the environment steps it, the object where the task put it") {
   const Project p = test::shipped_project("robot_s_push_cube.toml");
   SimModel model(p, library());
   Delivery env(model, p.design.orientation);
-  const int na = env.action_size();
   // A fixed wiggle: every joint driven by the sign of the object's bearing.
-  ActionRule rule = [na, links = model.link_count(), joints = model.joint_count()](const double* obs, double* a) {
-    const double bearing = obs[2 * links + 2 * joints + 1];
-    for (int j = 0; j < na; ++j) a[j] = (j % 2 ? -1.0 : 1.0) * (bearing > 0 ? 0.8 : -0.8);
-  };
+  ActionRule rule = bearing_rule(model, env.action_size(), [](double b, int j) {
+    return (j % 2 ? -1.0 : 1.0) * (b > 0 ? 0.8 : -0.8);
+  });
   LiveRunOptions options;
   options.seed = 5;
   LiveRun live(model, options, rule);
@@ -232,11 +245,8 @@ TEST_CASE("live run: episode K at seed S starts and plays as episode K of evalua
   const Project p = test::shipped_project("robot_s_push_capsule.toml");
   SimModel model(p, library());
   Delivery env(model, p.design.orientation);
-  const int na = env.action_size();
-  ActionRule rule = [na, links = model.link_count(), joints = model.joint_count()](const double* obs, double* a) {
-    const double bearing = obs[2 * links + 2 * joints + 1];
-    for (int j = 0; j < na; ++j) a[j] = std::tanh(2.0 * bearing + 0.3 * j);
-  };
+  ActionRule rule = bearing_rule(model, env.action_size(),
+                                 [](double b, int j) { return std::tanh(2.0 * b + 0.3 * j); });
   const int episode = 2, steps = 5;
   Vec2 start, object_after;
   LinkPose head_after;
