@@ -31,7 +31,7 @@ struct ViewRequest {
   std::string csv_file;
   std::string link;
   std::string scales_dir;
-  std::string policy_file;  // point navigation: default RUN/policy.json when present
+  std::string policy_file;  // a policy task: default RUN/policy.json when present
   std::optional<double> time;
   double explode_mm = 0.0;  // fabrication view: lift each stack level by this much (exploded view)
   // Live simulation of a policy task: the start of episode `episode` of

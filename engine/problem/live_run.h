@@ -6,8 +6,8 @@
 //
 // What moves the joints depends on the project's task: an open-loop gait is
 // followed; point navigation runs the task (paper Sec. 7: targets drawn from
-// options.seed, regenerated on arrival, no episode limit) and delivery runs
-// its task (the object placed from options.seed), each with a policy's action
+// options.seed and options.episode, regenerated on arrival, no episode
+// limit) and delivery runs its task (the object placed from the same), each with a policy's action
 // rule, or with zero actions (joints held mid-range) when there is no policy;
 // any other task holds the rest angles.
 #pragma once
