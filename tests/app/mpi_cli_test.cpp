@@ -39,12 +39,19 @@ nlohmann::json without_wall(nlohmann::json j) {
 // `squama ARGS` on `ranks` ranks (as root in CI: --allow-run-as-root). For
 // the sanitizer build (README "Sanitizers"): Open MPI and PMIx keep their
 // components loaded, and LeakSanitizer unwinds fully, so that the runtime's
-// own allocations carry the library names tests/lsan.supp suppresses. Both
-// are no-ops otherwise.
+// own allocations carry the library names tests/lsan.supp suppresses (both
+// no-ops otherwise). Full unwinding deadlocks Mesa's llvmpipe, which a
+// batch's curves.png draws through: its JIT registers unwind tables under
+// libgcc's lock and allocates there, and the allocation's unwinding waits
+// for that lock. So Mesa's softpipe draws here, which compiles nothing
+// (measured: `squama render --view curves` under ASan with full unwinding
+// hangs on llvmpipe and takes 2 s on softpipe). No test compares the
+// pixels of an mpirun's pictures.
 squama::test::CommandResult mpirun(int ranks, const std::string& args) {
   return run_command("OMPI_MCA_mca_base_component_disable_dlclose=1 "
                      "PMIX_MCA_mca_base_component_disable_dlclose=1 "
-                     "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0\" " +
+                     "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0\" "
+                     "GALLIUM_DRIVER=softpipe " +
                      std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " +
                      std::to_string(ranks) + " " + shell_arg(SQUAMA_BINARY) + " " + args);
 }
