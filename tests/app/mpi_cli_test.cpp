@@ -48,12 +48,13 @@ nlohmann::json without_wall(nlohmann::json j) {
 // hangs on llvmpipe and takes 2 s on softpipe). No test compares the
 // pixels of an mpirun's pictures.
 squama::test::CommandResult mpirun(int ranks, const std::string& args) {
-  return run_command("OMPI_MCA_mca_base_component_disable_dlclose=1 "
-                     "PMIX_MCA_mca_base_component_disable_dlclose=1 "
-                     "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0\" "
-                     "GALLIUM_DRIVER=softpipe " +
-                     std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " +
-                     std::to_string(ranks) + " " + shell_arg(SQUAMA_BINARY) + " " + args);
+  return run_command(
+      "OMPI_MCA_mca_base_component_disable_dlclose=1 "
+      "PMIX_MCA_mca_base_component_disable_dlclose=1 "
+      "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0\" "
+      "GALLIUM_DRIVER=softpipe " +
+      std::string(SQUAMA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " +
+      std::to_string(ranks) + " " + shell_arg(SQUAMA_BINARY) + " " + args);
 }
 
 nlohmann::json read(const fs::path& p) {
