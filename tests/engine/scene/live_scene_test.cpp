@@ -1,5 +1,6 @@
 #include "engine/scene/live_scene.h"
 
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 
 #include "engine/problem/live_run.h"
@@ -44,4 +45,24 @@ TEST_CASE("live scene: point navigation shows the target and the arrivals in the
   const Scene s = live_scene_at(run, 0.5);
   CHECK_THAT(s.title, Catch::Contains("targets reached: 0"));
   CHECK(s.circles.size() >= 1);  // the target with its arrival radius
+}
+
+TEST_CASE("live scene: the title says when the live run is past the episode eval would stop at") {
+  const Project p = test::shipped_project("robot_s_push_capsule.toml");
+  const SimModel model(p, test::shipped_scales());
+  LiveRun run(model);
+  LiveFrame f = run.current();
+  const double episode = p.task.episode_seconds;
+  f.t = episode;
+  CHECK_THAT(live_frame_scene(p, f, {}).title, !Catch::Contains("episode"));
+  f.t = episode + 1.0;
+  CHECK_THAT(live_frame_scene(p, f, {}).title,
+             Catch::Contains(fmt::format("past the {:g} s episode", episode)));
+  f.delivered_at = episode - 2.0;  // delivered in time: counted by eval
+  CHECK_THAT(live_frame_scene(p, f, {}).title, !Catch::Contains("after the"));
+  f.delivered_at = episode + 0.5;  // delivered late: eval would not count it
+  const std::string late = live_frame_scene(p, f, {}).title;
+  CHECK_THAT(late, Catch::Contains(fmt::format("delivered at {:.1f} s (after the {:g} s episode)",
+                                               episode + 0.5, episode)));
+  CHECK_THAT(late, !Catch::Contains("past the"));
 }
