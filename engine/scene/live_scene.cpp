@@ -37,16 +37,12 @@ RobotOverlay live_overlay(const Project& p, const LiveFrame& f, const std::vecto
   // The live view runs on past the episode; eval (and training) stop there,
   // so an arrival after it would not count.
   const double episode = p.task.episode_seconds;
-  bool past_said = false;
-  if (p.task.type == TaskType::delivery) {
+  const bool late_delivery = p.task.type == TaskType::delivery && f.delivered_at > episode + 1e-9;
+  if (p.task.type == TaskType::delivery)
     overlay.title += f.delivered_at >= 0 ? fmt::format("  delivered at {:.1f} s", f.delivered_at)
                                          : std::string("  not delivered");
-    if (f.delivered_at > episode + 1e-9) {
-      overlay.title += fmt::format(" (after the {:g} s episode)", episode);
-      past_said = true;
-    }
-  }
-  if (is_policy_task(p.task.type) && f.t > episode + 1e-9 && !past_said)
+  if (late_delivery) overlay.title += fmt::format(" (after the {:g} s episode)", episode);
+  if (is_policy_task(p.task.type) && f.t > episode + 1e-9 && !late_delivery)
     overlay.title += fmt::format("  past the {:g} s episode", episode);
   overlay.object_traces = std::move(object_traces);
   overlay.traces.push_back(com_trace);
