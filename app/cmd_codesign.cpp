@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/engine_option.h"
 #include "app/job_processes.h"
 #include "engine/design/codesign.h"
 #include "engine/design/codesign_problem.h"
@@ -25,7 +26,7 @@ namespace squama::app {
 
 void add_codesign_command(CLI::App& app) {
   struct Options {
-    std::string project, design, out, scales_dir, method;
+    std::string project, design, out, scales_dir, method, engine;
     std::optional<int> designs, iterations, eval_episodes, workers;
     int warmup = 0;
     std::optional<std::uint64_t> seed;
@@ -57,10 +58,11 @@ void add_codesign_command(CLI::App& app) {
       ->transform(output_path())->required();
   cmd->add_flag("--resume", o->resume, "Continue from OUT/checkpoint.json (same options)");
   cmd->add_option("--scales", o->scales_dir, "Scale library directory");
+  add_engine_option(cmd, o->engine);
   cmd->callback([o] {
     const auto t0 = std::chrono::steady_clock::now();
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(o->scales_dir));
-    NavigationProblem nav = load_navigation_problem(o->project, o->design, scales);
+    NavigationProblem nav = load_problem(o->project, o->design, o->engine, scales);
     if (o->random_start)
       nav.project.design.orientation = random_design(nav.project, o->seed.value_or(nav.project.optimizer.seed));
     const Project& p = nav.project;
@@ -106,9 +108,19 @@ void add_codesign_command(CLI::App& app) {
     manifest.extra = {{"designs", static_cast<int>(r.history.size())},
                       {"ppo_iterations_per_design", c.ppo_iterations_per_design},
                       {"warmup_iterations", c.warmup_iterations}};
+    manifest.extra["engine"] = name_of(sim_engine_names(), nav.model->engine());
     if (r.finished) {
-      const TaskSummary e =
-          codesign_final_eval([&nav](const std::vector<double>& d) { return nav.make_env(d); }, c, r);
+      // The engine cross-check: the final policy on Simbody too (eval.json, run.json).
+      std::unique_ptr<NavigationProblem> ref_problem = reference_problem(nav, scales);
+      ReferenceEngine reference;
+      if (ref_problem) {
+        reference = {[&ref_problem](const std::vector<double>& d) { return ref_problem->make_env(d); },
+                     name_of(sim_engine_names(), nav.model->engine()), "simbody"};
+      }
+      const FinalEvaluation final_eval = codesign_final_eval(
+          [&nav](const std::vector<double>& d) { return nav.make_env(d); }, c, r, reference);
+      const TaskSummary& e = final_eval.summary;
+      if (final_eval.engine_check) manifest.extra["engine_check"] = final_eval.engine_check->json;
       if (writer)
         fmt::print("best design (round {}): {} deg; 16-episode eval: {}\n", best.round,
                  nlohmann::json(to_degrees(best.orientation)).dump(), nav_summary_line(e));

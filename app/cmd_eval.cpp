@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/commands.h"
+#include "app/engine_option.h"
 #include "engine/io/data_dir.h"
 #include "engine/learn/evaluate.h"
 #include "engine/problem/navigation_problem.h"
@@ -14,7 +15,7 @@ namespace squama::app {
 
 void add_eval_command(CLI::App& app) {
   struct Options {
-    std::string project, design, policy, baseline, out, scales_dir;
+    std::string project, design, policy, baseline, out, scales_dir, engine;
     int episodes = 16;
     std::uint64_t seed = 1;
   };
@@ -35,11 +36,12 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Output directory")
       ->transform(output_path())->required();
   cmd->add_option("--scales", opt->scales_dir, "Scale library directory");
+  add_engine_option(cmd, opt->engine);
   cmd->callback([opt] {
     if (opt->policy.empty() && opt->baseline.empty())
       throw UserError("eval: give --policy FILE or --baseline");
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
-    NavigationProblem p = load_navigation_problem(opt->project, opt->design, scales);
+    NavigationProblem p = load_problem(opt->project, opt->design, opt->engine, scales);
     std::unique_ptr<Environment> env = p.make_env();
     ActionRule rule;
     if (!opt->policy.empty()) {

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.h"
+#include "app/engine_option.h"
 #include "engine/io/data_dir.h"
 #include "engine/parsing/project_writer.h"
 #include "engine/problem/maze_run.h"
@@ -15,7 +16,7 @@ namespace squama::app {
 
 void add_maze_command(CLI::App& app) {
   struct Options {
-    std::string project, design, policy, out, scales_dir;
+    std::string project, design, policy, out, scales_dir, engine;
     std::uint64_t seed = 1;
   };
   auto opt = std::make_shared<Options>();
@@ -33,9 +34,10 @@ void add_maze_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", opt->out, "Output directory")->transform(output_path())->required();
   cmd->add_option("--scales", opt->scales_dir, "Scale library directory");
+  add_engine_option(cmd, opt->engine);
   cmd->callback([opt] {
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
-    NavigationProblem p = load_navigation_problem(opt->project, opt->design, scales);
+    NavigationProblem p = load_problem(opt->project, opt->design, opt->engine, scales);
     const MazeRoute route = maze_route(p.project);
     const ActionRule rule = navigation_policy_rule(load_policy(opt->policy), p.project, opt->policy);
     fmt::print(stderr, "maze {}: {} waypoints, {:.2f} m route, at most {:.0f} s\n", opt->project,

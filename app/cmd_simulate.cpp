@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/commands.h"
+#include "app/engine_option.h"
 #include "engine/parsing/project_writer.h"
 #include "engine/io/data_dir.h"
 #include "engine/io/design_file.h"
@@ -17,7 +18,7 @@ namespace squama::app {
 
 void add_simulate_command(CLI::App& app) {
   struct Options {
-    std::string project, design, out, scales_dir;
+    std::string project, design, out, scales_dir, engine;
     double seconds = 0.0;
     double sample_rate = 100.0;
   };
@@ -32,20 +33,23 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Output directory")
       ->transform(output_path())->required();
   cmd->add_option("--scales", opt->scales_dir, "Scale library directory");
+  add_engine_option(cmd, opt->engine);
   cmd->callback([opt] {
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
     Project p = read_project(opt->project, scales);
     if (!opt->design.empty()) apply_design_file(opt->design, p);
+    apply_engine_option(opt->engine, p);
     double seconds = opt->seconds > 0 ? opt->seconds : p.sim.duration;
     SimModel model(p, scales);
     Simulator sim(model);
-    fmt::print(stderr, "simulating {}: {:.2f} s at {:.3g} s steps...\n", opt->project, seconds,
-                 p.sim.time_step);
+    fmt::print(stderr, "simulating {}: {:.2f} s at {:.3g} s steps on {}...\n", opt->project, seconds,
+               p.sim.time_step, name_of(sim_engine_names(), model.engine()));
     OpenLoopRun run = run_open_loop(sim, seconds, 1.0 / opt->sample_rate);
     std::string dir = opt->out;
     write_file_atomic(dir + "/trajectory.csv", trajectory_csv(p, run.samples));
     nlohmann::json summary = summary_json(run.summary);
     summary["project"] = opt->project;
+    summary["engine"] = name_of(sim_engine_names(), model.engine());
     summary["orientation_deg"] = to_degrees(p.design.orientation);
     summary["orientation_rad"] = p.design.orientation;
     if (p.task.type == TaskType::open_loop)  // what `squama design` scores this design

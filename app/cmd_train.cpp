@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/engine_option.h"
 #include "app/job_processes.h"
 #include "engine/io/data_dir.h"
 #include "engine/parsing/project_writer.h"
@@ -20,7 +21,7 @@ namespace squama::app {
 
 void add_train_command(CLI::App& app) {
   struct Options {
-    std::string project, design, out, scales_dir;
+    std::string project, design, out, scales_dir, engine;
     long long steps = 0;
     std::uint64_t seed = 1;
     int workers = 0, eval_episodes = 16;
@@ -45,9 +46,10 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--resume", opt->resume, "Continue from OUT/checkpoint.json");
   cmd->add_option("--scales", opt->scales_dir, "Scale library directory");
+  add_engine_option(cmd, opt->engine);
   cmd->callback([opt] {
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
-    NavigationProblem p = load_navigation_problem(opt->project, opt->design, scales);
+    NavigationProblem p = load_problem(opt->project, opt->design, opt->engine, scales);
     PpoConfig cfg;
     cfg.seed = opt->seed;
     cfg.total_steps = opt->steps;
@@ -64,6 +66,14 @@ void add_train_command(CLI::App& app) {
     o.eval_extra = {{"project", opt->project}, {"train_seed", opt->seed}};
     o.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
     o.group = job_processes();
+    // The engine cross-check: a policy trained on the planar kernel is
+    // evaluated on Simbody too (eval.json and run.json: engine_check).
+    o.engine = name_of(sim_engine_names(), p.model->engine());
+    std::unique_ptr<NavigationProblem> reference = reference_problem(p, scales);
+    if (reference) {
+      o.reference_engine = "simbody";
+      o.make_reference_env = [&reference] { return reference->make_env(); };
+    }
     const bool writer = rank_of(o.group) == 0;
     if (writer)
       fmt::print(stderr, "training {}: {} iterations of {} control steps on {} process(es) x {} workers\n",
@@ -81,6 +91,8 @@ void add_train_command(CLI::App& app) {
         cfg, [&p] { return p.make_env(); }, o);
     manifest.finished = r.finished;
     manifest.eval_control_steps = r.eval.control_steps;
+    manifest.extra["engine"] = o.engine;
+    if (r.engine_check) manifest.extra["engine_check"] = r.engine_check->json;
     manifest.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!writer) return;
     write_run_manifest(opt->out, manifest);

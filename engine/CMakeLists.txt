@@ -1,5 +1,6 @@
-# Three layers, each a static library:
+# Four layers, each a static library:
 #   squama_core    data model, file readers, friction, reports (no Simbody)
+#   squama_kernel  the planar kernel (engine/sim/kernel/: no Simbody, NDEBUG)
 #   squama_sim     everything that includes Simbody headers (engine/sim/)
 #   squama_engine  tasks, learning, design, deployment: built on both
 file(GLOB_RECURSE SQUAMA_ALL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -10,8 +11,17 @@ foreach(dir ${SQUAMA_CORE_DIRS})
   list(APPEND SQUAMA_CORE_SOURCES ${found})
 endforeach()
 file(GLOB SQUAMA_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
+file(GLOB SQUAMA_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/kernel/*.cpp)
 set(SQUAMA_ENGINE_SOURCES ${SQUAMA_ALL_SOURCES})
-list(REMOVE_ITEM SQUAMA_ENGINE_SOURCES ${SQUAMA_CORE_SOURCES} ${SQUAMA_SIM_SOURCES})
+list(REMOVE_ITEM SQUAMA_ENGINE_SOURCES ${SQUAMA_CORE_SOURCES} ${SQUAMA_SIM_SOURCES} ${SQUAMA_KERNEL_SOURCES})
+
+# The planar kernel (engine/sim/kernel/): no Simbody header, so it is built
+# with NDEBUG and with its own floating-point rules: no FMA contraction and no
+# fast-math, so a step gives the same bits on every machine and build.
+add_library(squama_kernel STATIC ${SQUAMA_KERNEL_SOURCES})
+target_link_libraries(squama_kernel PUBLIC squama_core PRIVATE squama_warnings)
+target_compile_definitions(squama_kernel PRIVATE NDEBUG)
+target_compile_options(squama_kernel PRIVATE -O2 -ffp-contract=off -fno-fast-math)
 
 add_library(squama_core STATIC ${SQUAMA_CORE_SOURCES})
 target_include_directories(squama_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -26,7 +36,7 @@ target_compile_definitions(squama_core PRIVATE SQUAMA_DEFAULT_DATA_DIR="${SQUAMA
 add_library(squama_sim STATIC ${SQUAMA_SIM_SOURCES})
 set_target_properties(squama_sim PROPERTIES CXX_STANDARD 17)
 target_link_libraries(squama_sim
-  PUBLIC squama_core
+  PUBLIC squama_kernel squama_core
   PRIVATE SimTKsimbody SimTKmath SimTKcommon squama_warnings)
 # GCC 12 flags Simbody's inline small-vector code (-Warray-bounds false positive).
 target_compile_options(squama_sim PRIVATE -Wno-array-bounds)

@@ -17,6 +17,10 @@ INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
 GUI_GL = ("imgui", "GL/", "GLFW/", "CGAL/", "assimp/")
 SIMBODY = ("Simbody.h", "SimTKcommon", "SimTKmath", "simbody/", "SimTKsimbody")
 
+# The headers of engine/sim/ outside the kernel that it may include: none
+# of them includes Simbody.
+KERNEL_MAY_INCLUDE = ("engine/sim/sim_model.h", "engine/sim/servo_model.h")
+
 # engine/<dir>: the engine directories it must not include.
 FORBIDDEN = {
     "util": "contact io model scale parsing friction report sim task learn problem design study deploy scene bench edit",
@@ -51,6 +55,14 @@ def violations(files):
                 below = FORBIDDEN.get(parts[1], "").split()
                 if target.startswith("engine/") and target.split("/")[1] in below:
                     yield f"{where} (engine/{parts[1]}/ sits below engine/{target.split('/')[1]}/)"
+            if parts[:3] == ["engine", "sim", "kernel"]:
+                # The planar kernel is built with NDEBUG: no Simbody header,
+                # directly or through engine/sim/'s Simbody side.
+                if target.startswith(SIMBODY):
+                    yield f"{where} (the planar kernel includes no Simbody header)"
+                if target.startswith("engine/sim/") and not target.startswith("engine/sim/kernel/") \
+                        and target not in KERNEL_MAY_INCLUDE:
+                    yield f"{where} (the planar kernel sees only {', '.join(KERNEL_MAY_INCLUDE)} of engine/sim/)"
             if parts[0] == "fabrication" and target.startswith("app/"):
                 yield f"{where} (fabrication never includes app/)"
 
@@ -68,9 +80,12 @@ def self_test():
         "engine/sim/ok.cpp": '#include <Simbody.h>\n#include "engine/model/project.h"\n',
         "engine/contact/i.cpp": '#include "engine/parsing/project_reader.h"\n',
         "engine/parsing/ok.cpp": '#include "engine/contact/collide.h"\n',
+        "engine/sim/kernel/j.cpp": '#include <Simbody.h>\n',
+        "engine/sim/kernel/k.cpp": '#include "engine/sim/sim_state.h"\n',
+        "engine/sim/kernel/ok.cpp": '#include "engine/sim/sim_model.h"\n#include "engine/sim/kernel/x.h"\n',
     }
     found = list(violations(bad))
-    expected = 10  # every file but the two ok.cpp, d.cpp twice
+    expected = 12  # every file but the three ok.cpp, d.cpp twice
     if len(found) != expected:
         print(f"check_layers self-test: expected {expected} violations, found {len(found)}:", *found, sep="\n  ")
         return False

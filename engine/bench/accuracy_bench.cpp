@@ -18,6 +18,9 @@ RunSummary run(Project p, Integrator integrator, double h, double seconds,
                const ScaleLibrary& scales) {
   p.sim.integrator = integrator;
   p.sim.time_step = h;
+  // The planar kernel steps implicit Euler only: ROS2 (the reference) is Simbody's.
+  if (integrator != Integrator::implicit_euler && p.sim.engine == SimEngine::planar_kernel)
+    p.sim.engine = SimEngine::simbody;
   SimModel model(p, scales);
   Simulator sim(model);
   return run_open_loop(sim, seconds, 0.0).summary;

@@ -4,14 +4,21 @@
 
 #include "engine/learn/ppo_update.h"
 #include "engine/model/enum_names.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/problem/navigation_problem.h"
 
 namespace squama {
 
+NavigationProblem bench_problem(const std::string& project_file, const ScaleLibrary& scales, SimEngine engine) {
+  Project project = read_project(project_file, scales);
+  if (engine != SimEngine::automatic) project.sim.engine = engine;
+  return navigation_problem(std::move(project), scales);
+}
+
 std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file,
                                               const std::vector<int>& workers, int steps_per_env,
-                                              int repeats, const ScaleLibrary& scales) {
-  NavigationProblem p = load_navigation_problem(project_file, "", scales);
+                                              int repeats, const ScaleLibrary& scales, SimEngine engine) {
+  NavigationProblem p = bench_problem(project_file, scales, engine);
   PpoConfig cfg;
   cfg.steps_per_env = steps_per_env;
   std::vector<RolloutBenchResult> out;
@@ -30,6 +37,7 @@ std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file,
       if (r == 0) first_reward = buf.reward.mean();
     }
     RolloutBenchResult res;
+    res.engine = name_of(sim_engine_names(), p.model->engine());
     res.workers = n;
     res.control_steps = long(cfg.envs) * steps_per_env;
     res.control_steps_per_s = res.control_steps / best;
@@ -45,7 +53,8 @@ std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file,
 nlohmann::json rollout_bench_json(const std::vector<RolloutBenchResult>& results) {
   nlohmann::json arr = nlohmann::json::array();
   for (const auto& r : results)
-    arr.push_back({{"workers", r.workers},
+    arr.push_back({{"engine", r.engine},
+                   {"workers", r.workers},
                    {"control_steps_per_s", r.control_steps_per_s},
                    {"sim_steps_per_s", r.sim_steps_per_s},
                    {"control_steps", r.control_steps},

@@ -8,11 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/project.h"
 #include "engine/scale/scale_library.h"
 
 namespace squama {
 
 struct RolloutBenchResult {
+  std::string engine;  // the engine that stepped it
   int workers = 0;
   double control_steps_per_s = 0, sim_steps_per_s = 0;
   long control_steps = 0;
@@ -27,7 +29,12 @@ struct RolloutBenchResult {
 
 std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file,
                                               const std::vector<int>& workers, int steps_per_env,
-                                              int repeats, const ScaleLibrary& scales);
+                                              int repeats, const ScaleLibrary& scales,
+                                              SimEngine engine = SimEngine::automatic);
+
+// The bench's navigation problem: the project with `engine` (automatic: its own).
+struct NavigationProblem;
+NavigationProblem bench_problem(const std::string& project_file, const ScaleLibrary& scales, SimEngine engine);
 nlohmann::json rollout_bench_json(const std::vector<RolloutBenchResult>& results);
 
 }  // namespace squama

@@ -17,6 +17,7 @@ SimBenchResult bench_sim(int links, SimMode mode, double seconds, int repeats, c
   p.sim.mode = mode;
   p.sim.integrator = scheme.integrator;
   p.sim.time_step = scheme.time_step;
+  p.sim.engine = scheme.engine;
   SimModel model(p, scales);
   std::vector<double> wall;
   SimBenchResult r;
@@ -32,6 +33,7 @@ SimBenchResult bench_sim(int links, SimMode mode, double seconds, int repeats, c
   long steps = std::lround(seconds / p.sim.time_step);
   r.links = links;
   r.mode = mode;
+  r.engine = model.engine();
   r.repeats = repeats;
   r.us_per_step = 1e6 * median / steps;
   r.us_per_sim_ms = 1e6 * median / (seconds * 1e3);
@@ -46,6 +48,7 @@ SimBenchResult bench_sim(int links, SimMode mode, double seconds, int repeats, c
 nlohmann::json bench_json(const SimBenchResult& r) {
   return {{"links", r.links},
           {"mode", name_of(sim_mode_names(), r.mode)},
+          {"engine", name_of(sim_engine_names(), r.engine)},
           {"us_per_step", r.us_per_step},
           {"us_per_sim_ms", r.us_per_sim_ms},
           {"time_step", r.time_step},

@@ -12,6 +12,7 @@ namespace squama {
 struct SimBenchResult {
   int links = 0;
   SimMode mode = SimMode::planar;
+  SimEngine engine = SimEngine::simbody;  // the engine that ran it
   double us_per_step = 0.0;       // median wall time per physics step
   double us_per_sim_ms = 0.0;     // median wall time per simulated millisecond
   double realtime_factor = 0.0;   // simulated seconds per wall second
@@ -27,6 +28,7 @@ struct SimBenchResult {
 struct SimBenchScheme {
   Integrator integrator = Integrator::implicit_euler;
   double time_step = 1e-3;  // s
+  SimEngine engine = SimEngine::automatic;
 };
 
 SimBenchResult bench_sim(int links, SimMode mode, double seconds, int repeats, const ScaleLibrary& scales,

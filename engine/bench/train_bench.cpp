@@ -3,15 +3,18 @@
 #include <chrono>
 #include <limits>
 
+#include "engine/bench/rollout_bench.h"
 #include "engine/learn/ppo_update.h"
+#include "engine/model/enum_names.h"
+#include "engine/parsing/project_reader.h"
 #include "engine/problem/navigation_problem.h"
 
 namespace squama {
 
 std::vector<TrainBenchResult> bench_train(const std::string& project_file,
                                           const std::vector<int>& workers, int iterations,
-                                          const ScaleLibrary& scales) {
-  NavigationProblem p = load_navigation_problem(project_file, "", scales);
+                                          const ScaleLibrary& scales, SimEngine engine) {
+  NavigationProblem p = bench_problem(project_file, scales, engine);
   PpoConfig cfg;
   cfg.total_steps = static_cast<long long>(cfg.envs) * cfg.steps_per_env * iterations;
   std::vector<TrainBenchResult> out;
@@ -21,6 +24,7 @@ std::vector<TrainBenchResult> bench_train(const std::string& project_file,
                                  slots[0].env->design_inputs());
     PpoScratch scratch;
     TrainBenchResult r;
+    r.engine = name_of(sim_engine_names(), p.model->engine());
     r.workers = n;
     r.iterations = iterations;
     const auto t0 = std::chrono::steady_clock::now();
@@ -45,7 +49,8 @@ nlohmann::json train_bench_json(const std::vector<TrainBenchResult>& results) {
   for (const TrainBenchResult& r : results) {
     nlohmann::json ret = r.last_mean_return;
     if (r.last_mean_return != r.last_mean_return) ret = nullptr;
-    arr.push_back({{"workers", r.workers},
+    arr.push_back({{"engine", r.engine},
+                   {"workers", r.workers},
                    {"iterations", r.iterations},
                    {"control_steps", r.control_steps},
                    {"seconds", r.seconds},

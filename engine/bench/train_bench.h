@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/project.h"
 #include "engine/scale/scale_library.h"
 
 namespace squama {
 
 struct TrainBenchResult {
+  std::string engine;  // the engine that stepped it
   int workers = 0;
   int iterations = 0;
   long long control_steps = 0;
@@ -24,9 +26,10 @@ struct TrainBenchResult {
   double last_mean_return = 0;      // the last iteration's episodes (NaN if none ended)
 };
 
+// `engine`: automatic keeps the project's [simulation] engine.
 std::vector<TrainBenchResult> bench_train(const std::string& project_file,
                                           const std::vector<int>& workers, int iterations,
-                                          const ScaleLibrary& scales);
+                                          const ScaleLibrary& scales, SimEngine engine = SimEngine::automatic);
 nlohmann::json train_bench_json(const std::vector<TrainBenchResult>& results);
 
 }  // namespace squama

@@ -274,8 +274,8 @@ DesignRunResult run_codesign(const Project& p, const DesignEnvFactory& make_env,
   return loop.result();
 }
 
-TaskSummary codesign_final_eval(const DesignEnvFactory& make_env, const CodesignOptions& o, const DesignRunResult& r,
-                               int episodes) {
+FinalEvaluation codesign_final_eval(const DesignEnvFactory& make_env, const CodesignOptions& o,
+                                    const DesignRunResult& r, const ReferenceEngine& reference, int episodes) {
   const fs::path dir(o.out_dir);
   const DesignRecord& best = r.history.at(static_cast<size_t>(r.best));
   const Policy policy = load_policy((dir / "policy.json").string());
@@ -285,8 +285,17 @@ TaskSummary codesign_final_eval(const DesignEnvFactory& make_env, const Codesign
   j["policy"] = "policy.json (deterministic)";
   j["orientation_deg"] = to_degrees(best.orientation);
   j["control_steps"] = e.control_steps;
+  FinalEvaluation out{e.summary, std::nullopt};
+  if (reference.make_env) {
+    std::unique_ptr<Environment> ref = reference.make_env(best.orientation);
+    const Evaluation on_ref = evaluate(*ref, deterministic_policy(policy), episodes, o.ppo.seed + 2'000'003);
+    out.engine_check = engine_check(e, reference.engine, on_ref, reference.reference_engine);
+    j["engine"] = reference.engine;
+    j["engine_check"] = out.engine_check->json;
+    if (o.progress && !out.engine_check->agree) o.progress(engine_check_warning(*out.engine_check));
+  }
   write_file_atomic(dir / "eval.json", j.dump(2) + "\n");
-  return e.summary;
+  return out;
 }
 
 }  // namespace squama

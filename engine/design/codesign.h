@@ -26,6 +26,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -33,6 +34,7 @@
 
 #include "engine/design/command_proposer.h"
 #include "engine/design/design_loop.h"
+#include "engine/learn/engine_check.h"
 #include "engine/learn/policy_json.h"
 #include "engine/learn/ppo_config.h"
 #include "engine/learn/ppo_update.h"
@@ -69,10 +71,25 @@ using DesignEnvFactory = std::function<std::unique_ptr<Environment>(const std::v
 
 DesignRunResult run_codesign(const Project& project, const DesignEnvFactory& make_env, const CodesignOptions& options);
 
+// The engine cross-check of the final evaluation (engine/learn/engine_check.h):
+// a factory of the same environments on Simbody, and the engines' names.
+struct ReferenceEngine {
+  DesignEnvFactory make_env;  // empty: no cross-check (the run is on Simbody)
+  std::string engine, reference_engine;
+};
+
+struct FinalEvaluation {
+  TaskSummary summary;
+  std::optional<EngineCheck> engine_check;
+};
+
 // The run's final evaluation, written to DIR/eval.json: policy.json (the
 // controller that gave the best design its score) on the best design, on
-// `episodes` fresh episodes (seed: the PPO seed + 2,000,003). For a finished run.
-TaskSummary codesign_final_eval(const DesignEnvFactory& make_env, const CodesignOptions& options,
-                               const DesignRunResult& result, int episodes = 16);
+// `episodes` fresh episodes (seed: the PPO seed + 2,000,003); with a
+// reference engine, the same on it (eval.json: engine, engine_check). For a
+// finished run.
+FinalEvaluation codesign_final_eval(const DesignEnvFactory& make_env, const CodesignOptions& options,
+                                    const DesignRunResult& result, const ReferenceEngine& reference = {},
+                                    int episodes = 16);
 
 }  // namespace squama

@@ -17,7 +17,7 @@ TrainRunResult train_run(const PpoConfig& cfg,
   std::vector<EnvSlot> slots = make_env_slots(cfg.envs, cfg.seed, make_env);
   TrainRunResult out{
       make_ppo_state(cfg, slots[0].env->observation_size(), slots[0].env->action_size(),
-                     slots[0].env->design_inputs()), {}, {}};
+                     slots[0].env->design_inputs()), {}, {}, std::nullopt, false};
   PpoState& st = out.state;
   double wall = 0.0;
   const fs::path dir(opt.out_dir);
@@ -60,6 +60,12 @@ TrainRunResult train_run(const PpoConfig& cfg,
   Policy policy{st.ac, st.obs_norm, opt.action};
   std::unique_ptr<Environment> env = make_env();
   out.eval = evaluate(*env, deterministic_policy(policy), opt.eval_episodes, opt.eval_seed);
+  if (opt.make_reference_env) {
+    std::unique_ptr<Environment> ref = opt.make_reference_env();
+    const Evaluation on_ref = evaluate(*ref, deterministic_policy(policy), opt.eval_episodes, opt.eval_seed);
+    out.engine_check = engine_check(out.eval, opt.engine, on_ref, opt.reference_engine);
+    if (writer && opt.progress && !out.engine_check->agree) opt.progress(engine_check_warning(*out.engine_check));
+  }
   if (writer && !opt.out_dir.empty()) {
     write_policy();
     nlohmann::json e = task_summary_json(out.eval.summary);
@@ -67,6 +73,8 @@ TrainRunResult train_run(const PpoConfig& cfg,
     e["seed"] = opt.eval_seed;
     e["control_steps_trained"] = st.control_steps;
     e["wall_seconds_training"] = wall;
+    if (!opt.engine.empty()) e["engine"] = opt.engine;
+    if (out.engine_check) e["engine_check"] = out.engine_check->json;
     e.update(opt.eval_extra);
     write_file_atomic(dir / "eval.json", e.dump(2) + "\n");
   }

@@ -8,10 +8,12 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "engine/learn/checkpoint.h"
+#include "engine/learn/engine_check.h"
 #include "engine/learn/evaluate.h"
 
 namespace squama {
@@ -30,12 +32,18 @@ struct TrainRunOptions {
   // Several processes (MPI): each steps its block of environments, all learn
   // the same; only rank 0 writes files and progress.
   const ProcessGroup* group = nullptr;
+  // The engine cross-check (engine/learn/engine_check.h): when set, the
+  // final evaluation runs again on this environment (Simbody) and both land
+  // in eval.json; `engine` and `reference_engine` name them.
+  std::function<std::unique_ptr<Environment>()> make_reference_env;
+  std::string engine, reference_engine;
 };
 
 struct TrainRunResult {
   PpoState state;
   std::vector<CurveRow> curves;
   Evaluation eval;
+  std::optional<EngineCheck> engine_check;  // with make_reference_env
   bool finished = false;
 };
 

@@ -28,6 +28,13 @@ const NameTable<Objective>& objective_names() {
   return t;
 }
 
+const NameTable<SimEngine>& sim_engine_names() {
+  static const NameTable<SimEngine> t = {{SimEngine::automatic, "automatic"},
+                                         {SimEngine::planar_kernel, "planar_kernel"},
+                                         {SimEngine::simbody, "simbody"}};
+  return t;
+}
+
 const NameTable<SimMode>& sim_mode_names() {
   static const NameTable<SimMode> t = {{SimMode::planar, "planar"}, {SimMode::contact, "contact"}};
   return t;

@@ -20,6 +20,7 @@ const NameTable<Wave>& wave_names();             // square, sine
 const NameTable<TargetPattern>& target_pattern_names();  // random, line
 const NameTable<Objective>& objective_names();   // forward_distance, turning, rotation, displacement
 const NameTable<SimMode>& sim_mode_names();      // planar, contact
+const NameTable<SimEngine>& sim_engine_names();  // automatic, planar_kernel, simbody
 const NameTable<Integrator>& integrator_names();  // implicit_euler, rosenbrock2
 
 // The file spelling of `value`.

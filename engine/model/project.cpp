@@ -10,6 +10,12 @@ namespace squama {
 
 const char* task_type_name(TaskType t) { return name_of(task_type_names(), t); }
 
+SimEngine resolved_engine(const SimulationSettings& sim) {
+  if (sim.engine != SimEngine::automatic) return sim.engine;
+  const bool kernel_can = sim.mode == SimMode::planar && sim.integrator == Integrator::implicit_euler;
+  return kernel_can ? SimEngine::planar_kernel : SimEngine::simbody;
+}
+
 int Project::link_index(const std::string& n) const {
   for (size_t i = 0; i < links.size(); ++i)
     if (links[i].name == n) return static_cast<int>(i);

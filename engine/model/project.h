@@ -60,10 +60,15 @@ enum class SimMode { planar, contact };
 // force evaluation per step; rosenbrock2 is Verwer et al.'s ROS2 (second order
 // for any Jacobian, L-stable), two force evaluations on one factorization.
 enum class Integrator { implicit_euler, rosenbrock2 };
+// Which engine steps the model (engine/sim/): squama's planar kernel
+// (engine/sim/kernel/, planar mode with implicit_euler only) or Simbody, the
+// engine of record. automatic resolves by resolved_engine() below.
+enum class SimEngine { automatic, planar_kernel, simbody };
 
 struct SimulationSettings {
   SimMode mode = SimMode::planar;
   Integrator integrator = Integrator::implicit_euler;
+  SimEngine engine = SimEngine::automatic;  // [simulation] engine; automatic when not given
   double time_step = 1e-3;      // s, the integrator's step
   double control_rate = 2.0;    // Hz
   double duration = 10.0;       // s, default length of a simulation
@@ -230,6 +235,12 @@ struct OptimizerSettings {
 
 // The file name of a task type ("none", "open_loop", "point_navigation").
 const char* task_type_name(TaskType type);
+
+// The engine that steps these settings: an explicit choice as given, and
+// automatic as the planar kernel in planar mode with implicit_euler, Simbody
+// otherwise (contact mode, rosenbrock2). planar_kernel with contact mode or
+// rosenbrock2 is refused where projects are read.
+SimEngine resolved_engine(const SimulationSettings& sim);
 
 struct Project {
   std::string name;

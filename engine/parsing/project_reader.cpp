@@ -11,6 +11,7 @@
 #include "engine/friction/friction_polygon.h"
 #include "engine/model/codesign_method.h"
 #include "engine/model/enum_names.h"
+#include "engine/model/model_limits.h"
 #include "engine/model/rest_pose.h"
 #include "engine/parsing/terrain_reader.h"
 #include "engine/parsing/world_reader.h"
@@ -76,6 +77,9 @@ void read_links(TomlTable& root, Project& p, const ScaleLibrary& scales) {
     throw_user_error(p.source_file, 0, "link", "a project needs at least one [[link]] table");
   std::set<std::string> seen;
   for (TomlTable& t : links) {
+    if (p.links.size() == kMaxLinks)
+      t.fail_table(fmt::format("a robot has at most {} links (the planar kernel's storage); this is link {}",
+                               kMaxLinks, kMaxLinks + 1));
     Link l;
     l.line = t.line();
     l.name = t.string("name");
@@ -174,6 +178,12 @@ void read_simulation(TomlTable& root, Project& p, const ScaleLibrary& scales) {
   s.integrator = value_of(integrator_names(),
                           t->choice_or("integrator", names(integrator_names()), name_of(integrator_names(), s.integrator)),
                           s.integrator);
+  s.engine = value_of(sim_engine_names(), t->choice_or("engine", names(sim_engine_names()), "automatic"),
+                      SimEngine::automatic);
+  if (s.engine == SimEngine::planar_kernel && s.mode == SimMode::contact)
+    t->fail("engine", "planar_kernel steps planar mode only; contact mode (3D) runs on simbody");
+  if (s.engine == SimEngine::planar_kernel && s.integrator != Integrator::implicit_euler)
+    t->fail("engine", "planar_kernel steps integrator = \"implicit_euler\" only; rosenbrock2 runs on simbody");
   s.time_step = t->positive_or("time_step", s.time_step);
   if (s.time_step > 0.01 || s.time_step < 1e-5)
     t->fail("time_step", fmt::format("must be within 1e-5 .. 0.01 s (got {})", s.time_step));

@@ -173,6 +173,7 @@ void write_settings(Out& o, const Project& p) {
   o.section("[simulation]");
   o.str("mode", name_of(sim_mode_names(), s.mode));
   o.str("integrator", name_of(integrator_names(), s.integrator));
+  if (s.engine != SimEngine::automatic) o.str("engine", name_of(sim_engine_names(), s.engine));
   const std::pair<const char*, double> numbers[] = {
       {"time_step", s.time_step},       {"control_rate", s.control_rate},
       {"duration", s.duration},         {"gravity", s.gravity},

@@ -8,6 +8,7 @@
 #include "engine/contact/collision_world.h"
 #include "engine/io/did_you_mean.h"
 #include "engine/model/maze_route.h"
+#include "engine/model/model_limits.h"
 #include "engine/model/rest_pose.h"
 #include "engine/util/angles.h"
 #include "engine/util/user_error.h"
@@ -165,6 +166,9 @@ void read_world(TomlTable& root, Project& p) {
       o.fail_table(
           "objects are planar only: contact mode (simulation.mode = \"contact\") has a flat ground "
           "alone");
+    if (w.objects.size() == kMaxObjects)
+      o.fail_table(fmt::format("a world has at most {} objects (the planar kernel's storage); this is object {}",
+                               kMaxObjects, kMaxObjects + 1));
     w.objects.push_back(read_object(o, p, w));
   }
   if (auto g = t->subtable("grid")) {

@@ -30,6 +30,9 @@ std::string project_summary(const Project& p, const ScaleLibrary& scales) {
   out += fmt::format("mode     {}, time step {} s, control {} Hz ({} steps per action)\n",
                      name_of(sim_mode_names(), p.sim.mode), p.sim.time_step, p.sim.control_rate,
                      static_cast<long>(std::lround(1.0 / (p.sim.control_rate * p.sim.time_step))));
+  out += fmt::format("engine   {}{}\n", name_of(sim_engine_names(), resolved_engine(p.sim)),
+                     p.sim.engine == SimEngine::automatic ? " (automatic for this mode and integrator)"
+                                                          : " (set by [simulation] engine)");
   out += fmt::format(
       "robot    {} links, {} joints, {} bodies, {} DOFs ({}), total length {:.3f} m, "
       "body length {:.3f} m (head '{}'), total mass {:.3f} kg\n",

@@ -9,6 +9,9 @@
 namespace SimTK {
 class State;
 }
+namespace squama::kernel {
+struct State;
+}
 
 namespace squama {
 
@@ -21,5 +24,7 @@ struct SimulationDiverged : UserError {
 
 // Throws SimulationDiverged when `st` is non-finite or too fast.
 void check_diverged(const SimModel& model, const SimTK::State& st);
+// The same checks and messages for the planar kernel's state.
+void check_diverged(const SimModel& model, kernel::State& st);
 
 }  // namespace squama

@@ -26,11 +26,13 @@ void implicit_step(const SimModel& model, SimState& s) {
   }
   // 2. Every force (friction, servo, gravity) at (q, u).
   generalized_force(model, s, s.rhs);
+  s.force_record = s.rhs;
   const SimTK::Vector& u0 = st.getU();
   // 3. Implicit servo terms: with tau(q + h u+, u+) linearized,
   //    (M + h (d + h k) P) du = h (M udot - h k u)  on the joint coordinates.
   Eigen::MatrixXd& A = s.A;
   mass_matrix(model, s, A);
+  s.mass_record = A;
   add_implicit_servo(model, h, s);
   for (int j = 0; j < nj; ++j) s.rhs[m.joint_u[j]] -= h * s.stiffness[j] * u0[m.joint_u[j]];
   if (!model.contact_mode()) add_implicit_friction(model, h, s);

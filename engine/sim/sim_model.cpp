@@ -7,6 +7,7 @@
 
 #include "engine/sim/body_contact.h"
 #include "engine/sim/force_elements.h"
+#include "engine/sim/kernel/kernel_model.h"
 #include "engine/sim/sim_model_impl.h"
 #include "engine/util/check.h"
 #include "engine/util/user_error.h"
@@ -170,6 +171,13 @@ SimModel::SimModel(const Project& project, const ScaleLibrary& scales)
     }
     m.root_u[i] = m.matter.getMobilizedBody(m.link_body[link]).getFirstUIndex(s);
     m.root_of[i] = link;
+  }
+  engine_ = resolved_engine(project.sim);
+  if (engine_ == SimEngine::planar_kernel) {
+    if (contact_mode() || project.sim.integrator != Integrator::implicit_euler)
+      throw UserError(project.source_file +
+                      ": simulation.engine: planar_kernel steps planar mode with implicit_euler only");
+    kernel_ = std::make_unique<kernel::KernelModel>(kernel::compile_kernel_model(*this));
   }
 }
 

@@ -39,6 +39,9 @@ struct ContactForce3 {
 };
 
 struct SimModelImpl;  // Simbody internals (sim/sim_model_impl.h)
+namespace kernel {
+struct KernelModel;  // the planar kernel's compiled model (sim/kernel/kernel_model.h)
+}
 
 class SimModel {
  public:
@@ -72,6 +75,10 @@ class SimModel {
   const CollisionWorld& collision_world() const { return collision_; }
 
   const SimModelImpl& impl() const { return *impl_; }
+  // The engine that steps this model: resolved_engine() of the project's
+  // settings. The planar kernel's model exists when it is the planar kernel.
+  SimEngine engine() const { return engine_; }
+  const kernel::KernelModel* kernel() const { return kernel_.get(); }
 
   // Marks the model busy for one Simbody computation; throws InternalError
   // when another thread is already inside (see the class comment).
@@ -97,6 +104,8 @@ class SimModel {
   std::vector<PlanarMass> object_mass_;
   int steps_per_control_ = 500;
   std::unique_ptr<SimModelImpl> impl_;
+  SimEngine engine_ = SimEngine::simbody;
+  std::unique_ptr<kernel::KernelModel> kernel_;
   mutable std::atomic<int> users_{0};
 };
 

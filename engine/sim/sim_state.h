@@ -27,6 +27,8 @@ struct SimState {
   SimTK::Vector qdot;                   // contact mode: N(q) u
   SimTK::Vector zero_udot, residual;    // inverse dynamics
   Eigen::MatrixXd A;                    // M + h * implicit servo and friction terms
+  Eigen::MatrixXd mass_record;          // implicit Euler: the step's M and generalized
+  Eigen::VectorXd force_record;         // force, as Simulator::last_step_terms() reports
   Eigen::VectorXd rhs, du;
   Eigen::MatrixXd Jc;                   // 2 x n contact point Jacobian
   std::vector<int> columns;             // its non-zero columns

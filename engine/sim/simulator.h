@@ -15,6 +15,27 @@
 namespace squama {
 
 struct SimState;  // engine/sim/sim_state.h
+namespace kernel {
+struct State;  // engine/sim/kernel/kernel_state.h
+}
+
+// A simulator's whole state in the engines' shared coordinate order (per
+// root: theta, x, y; per hinge: its angle; objects last): for the engine
+// equivalence tests, and to start both engines from one state.
+struct SimSnapshot {
+  double time = 0.0;
+  std::vector<double> q, u;                // rad, m; rad/s, m/s
+  std::vector<double> setpoint, integral;  // per joint: the servo's slewed setpoint and error integral
+  std::vector<double> targets;             // per joint
+};
+
+// What the last step solved (implicit Euler): the mass matrix, the
+// generalized force at (q, u), the implicit system A du = rhs as solved and
+// its solution.
+struct StepTerms {
+  Eigen::MatrixXd mass, system;
+  Eigen::VectorXd force, rhs, du;
+};
 
 class Simulator {
  public:
@@ -24,6 +45,8 @@ class Simulator {
   Simulator& operator=(const Simulator&) = delete;
 
   const SimModel& model() const { return *model_; }
+  // The engine that steps it (the model's).
+  SimEngine engine() const { return model_->engine(); }
 
   // The one way to start a run (like MuJoCo's mj_resetData before a
   // rollout): a fresh copy of the model's default state, the scale
@@ -77,12 +100,25 @@ class Simulator {
   // links and obstacles), with their forces.
   void body_contacts(std::vector<BodyContactForce>& out) const;
   // Diagnostics: the mass matrix from Simbody and, in planar mode, the one the
-  // stepper computes from link poses (they agree to rounding).
+  // stepper computes from link poses (they agree to rounding). Simbody only.
   void mass_matrices(Eigen::MatrixXd& simbody, Eigen::MatrixXd& planar);
+
+  // Engine equivalence (planar mode, implicit_euler): the state, a state to
+  // continue from (after reset(), which sets the design), and what the last
+  // step solved.
+  SimSnapshot snapshot() const;
+  void restore(const SimSnapshot& snapshot);
+  // The planar kernel forms the bare mass matrix only when asked (Simbody's
+  // step always does): call record_step_terms() before the step to inspect.
+  void record_step_terms(bool on = true);
+  StepTerms last_step_terms() const;
 
  private:
   const SimModel* model_;
-  std::unique_ptr<SimState> s_;
+  std::unique_ptr<SimState> s_;          // Simbody
+  std::unique_ptr<kernel::State> k_;     // the planar kernel
+  std::vector<double> orientation_;      // the design of the current run
+  mutable std::vector<double> targets_;  // the kernel's targets, as a vector
 };
 
 }  // namespace squama

@@ -416,6 +416,7 @@ TEST_CASE(
       "[[world.object.part]]\nshape = \"capsule\"\ncenter = [0.1, 0.05]\nangle_deg = 90\n"
       "length = 0.1\nradius = 0.01\n",
       0.0);
+  p.sim.engine = SimEngine::simbody;  // the Simbody stepper's (the kernel's: sim/kernel tests)
   SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   Eigen::MatrixXd simbody, planar;

@@ -14,6 +14,7 @@ TEST_CASE("simulator: the planar mass matrix from link poses equals Simbody's") 
   Project p = make_chain_robot(spec);
   p.links[2].mass = 0.3;
   p.links[4].width = 0.05;
+  p.sim.engine = SimEngine::simbody;  // the Simbody stepper's (the kernel's: sim/kernel tests)
   SimModel model(p, test::shipped_scales());
   Simulator sim(model);
   Eigen::MatrixXd simbody, planar;
