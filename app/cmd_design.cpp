@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/engine_option.h"
 #include "engine/design/design_comparison.h"
 #include "engine/design/design_search.h"
 #include "engine/design/design_table.h"
@@ -28,7 +29,7 @@ namespace squama::app {
 namespace {
 
 struct Options {
-  std::string project, design, out, scales_dir, method;
+  std::string project, design, out, scales_dir, method, engine;
   std::vector<std::string> compare;
   int evaluations = 100, batch = 2, workers = 0, seeds = 3;
   std::optional<std::uint64_t> seed;
@@ -137,12 +138,14 @@ void add_design_command(CLI::App& app) {
       ->transform(output_path())->required();
   cmd->add_flag("--resume", o->resume, "Continue from OUT/checkpoint.json (same method, seed and batch)");
   cmd->add_option("--scales", o->scales_dir, "Scale library directory");
+  add_engine_option(cmd, o->engine);
   cmd->callback([o] {
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(o->scales_dir));
     Setup setup;
     setup.project = read_project(o->project, scales);
     Project& p = setup.project;
     if (!o->design.empty()) apply_design_file(o->design, p);
+    apply_engine_option(o->engine, p);
     setup.objective = open_loop_objective(p, scales);
     setup.workers = o->workers > 0 ? o->workers : p.optimizer.workers > 0 ? p.optimizer.workers : default_workers();
     DesignSearchOptions& s = setup.search;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/engine_option.h"
 #include "app/gui/image.h"
 #include "app/gui/offscreen_renderer.h"
 #include "engine/design/design_grid.h"
@@ -27,7 +28,7 @@ namespace fs = std::filesystem;
 
 void add_grid_command(CLI::App& app) {
   struct Options {
-    std::string project, out, scales_dir;
+    std::string project, out, scales_dir, engine;
     double step_deg = 30.0;
     int workers = 0;
     bool resume = false;
@@ -45,9 +46,11 @@ void add_grid_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output directory")->transform(output_path())->required();
   cmd->add_flag("--resume", o->resume, "Continue from OUT/grid.csv");
   cmd->add_option("--scales", o->scales_dir, "Scale library directory");
+  add_engine_option(cmd, o->engine);
   cmd->callback([o] {
     const ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(o->scales_dir));
-    const Project p = read_project(o->project, scales);
+    Project p = read_project(o->project, scales);
+    apply_engine_option(o->engine, p);
     const ObjectiveFactory objective = open_loop_objective(p, scales);
     GridOptions g;
     g.step = deg_to_rad(o->step_deg);

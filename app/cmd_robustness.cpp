@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/engine_option.h"
 #include "app/gui/image.h"
 #include "app/gui/offscreen_renderer.h"
 #include "engine/design/robustness.h"
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 
 void add_robustness_command(CLI::App& app) {
   struct Options {
-    std::string project, design, out, scales_dir;
+    std::string project, design, out, scales_dir, engine;
     double perturb_deg = 10.0;
     int trials = 100;
     std::uint64_t seed = 0;
@@ -49,9 +50,11 @@ void add_robustness_command(CLI::App& app) {
                   "Simulation threads (0 = cores; results do not depend on it)");
   cmd->add_option("--out", o->out, "Output directory")->transform(output_path())->required();
   cmd->add_option("--scales", o->scales_dir, "Scale library directory");
+  add_engine_option(cmd, o->engine);
   cmd->callback([o] {
     const ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(o->scales_dir));
-    const Project p = read_project(o->project, scales);
+    Project p = read_project(o->project, scales);
+    apply_engine_option(o->engine, p);
     const std::vector<double> design =
         o->design.empty() ? p.design.orientation : read_design_file(o->design, p);
     RobustnessOptions r;

@@ -2,16 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace squama {
 
-PpoLossParts ppo_loss(const ActorCritic& ac, const PpoConfig& cfg, const PpoMinibatch& mb,
-                      PpoLossWorkspace& ws, Eigen::VectorXd& grad) {
+namespace {
+
+// The policy and entropy terms: the actor's parameters and log-std only.
+void policy_term(const ActorCritic& ac, const PpoConfig& cfg, const PpoMinibatch& mb,
+                 PpoLossWorkspace& ws, Eigen::VectorXd& grad, PpoLossParts& out) {
   const int m = static_cast<int>(mb.obs.cols());
   const int na = ac.actions();
-  grad.setZero(ac.params.size());
-  PpoLossParts out;
-
   ws.adv = mb.advantage;
   if (cfg.norm_adv && m > 1) {
     const double mean = ws.adv.mean();
@@ -55,8 +56,12 @@ PpoLossParts ppo_loss(const ActorCritic& ac, const PpoConfig& cfg, const PpoMini
   constexpr double kHalfLog2PiE = 1.4189385332046727;
   out.entropy = log_std.sum() + na * kHalfLog2PiE;
   grad.segment(ac.log_std_off, na) += d_log_std - cfg.ent_coef * Eigen::VectorXd::Ones(na);
+}
 
-  // Value term.
+// The value term: the critic's parameters only.
+void value_term(const ActorCritic& ac, const PpoConfig& cfg, const PpoMinibatch& mb,
+                PpoLossWorkspace& ws, Eigen::VectorXd& grad, PpoLossParts& out) {
+  const int m = static_cast<int>(mb.obs.cols());
   mlp_forward(ac.critic, ac.p(), mb.obs, ws.nets.critic);
   const Eigen::MatrixXd& v = ws.nets.critic.output();
   ws.d_value.resize(1, m);
@@ -77,7 +82,26 @@ PpoLossParts ppo_loss(const ActorCritic& ac, const PpoConfig& cfg, const PpoMini
   }
   out.value /= m;
   mlp_backward(ac.critic, ac.p(), ws.d_value, ws.nets.critic, grad.data());
+}
 
+}  // namespace
+
+PpoLossParts ppo_loss(const ActorCritic& ac, const PpoConfig& cfg, const PpoMinibatch& mb,
+                      PpoLossWorkspace& ws, Eigen::VectorXd& grad, bool parallel) {
+  grad.setZero(ac.params.size());
+  PpoLossParts out;
+  // The two terms touch disjoint parameters (and workspace): on two threads
+  // the result is the same, bit for bit, as in sequence.
+  if (parallel) {
+    PpoLossParts value;
+    std::thread critic([&] { value_term(ac, cfg, mb, ws, grad, value); });
+    policy_term(ac, cfg, mb, ws, grad, out);
+    critic.join();
+    out.value = value.value;
+  } else {
+    policy_term(ac, cfg, mb, ws, grad, out);
+    value_term(ac, cfg, mb, ws, grad, out);
+  }
   out.total = out.policy - cfg.ent_coef * out.entropy + cfg.vf_coef * out.value;
   return out;
 }

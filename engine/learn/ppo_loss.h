@@ -31,8 +31,9 @@ struct PpoLossWorkspace {
   Eigen::VectorXd adv;
 };
 
-// Sets grad (resized to the parameter count) to dloss/dparams.
+// Sets grad (resized to the parameter count) to dloss/dparams. `parallel`:
+// the value term on a second thread (the same result).
 PpoLossParts ppo_loss(const ActorCritic& ac, const PpoConfig& cfg, const PpoMinibatch& mb,
-                      PpoLossWorkspace& ws, Eigen::VectorXd& grad);
+                      PpoLossWorkspace& ws, Eigen::VectorXd& grad, bool parallel = false);
 
 }  // namespace squama

@@ -86,7 +86,7 @@ IterationStats ppo_iteration(PpoState& st, std::vector<EnvSlot>& slots, const Pp
       std::swap(x.order[i], x.order[st.shuffle_rng.below(std::uint64_t(i) + 1)]);
     for (int from = 0; from + mbsize <= n; from += mbsize) {
       gather(b, x.order, from, mbsize, x.mb);
-      out.loss = ppo_loss(st.ac, cfg, x.mb, x.loss_ws, x.grad);
+      out.loss = ppo_loss(st.ac, cfg, x.mb, x.loss_ws, x.grad, workers > 1);
       out.grad_norm = x.grad.norm();
       if (out.grad_norm > cfg.max_grad_norm) x.grad *= cfg.max_grad_norm / (out.grad_norm + 1e-6);
       adam_step(st.adam, AdamSettings{}, out.learning_rate, x.grad, st.ac.params);

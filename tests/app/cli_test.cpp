@@ -28,6 +28,21 @@ TEST_CASE("cli: check passes on a shipped project and prints its summary") {
   CHECK(r.output.find("3 links, 2 joints, 1 bodies, 5 DOFs") != std::string::npos);
   CHECK(r.output.find("total length 0.300 m") != std::string::npos);
   CHECK(r.output.find("rearward") != std::string::npos);
+  CHECK(r.output.find("engine   planar_kernel (automatic") != std::string::npos);
+  // Contact mode runs on Simbody; an explicit --engine simbody overrides the default.
+  auto c = run_squama("check '" + squama::test::project_path("three_link_square_contact.toml").string() + "'");
+  CHECK(c.output.find("engine   simbody (automatic") != std::string::npos);
+  auto s = run_squama("simulate '" + squama::test::project_path("three_link_square_rearward.toml").string() +
+                      "' --seconds 1 --engine simbody --out " +
+                      squama::test::shell_arg(squama::test::temp_dir("cli_engine")));
+  INFO(s.output);
+  CHECK(s.exit_code == 0);
+  CHECK(s.output.find("on simbody") != std::string::npos);
+  auto bad = run_squama("simulate '" + squama::test::project_path("three_link_square_contact.toml").string() +
+                        "' --seconds 1 --engine planar_kernel --out " +
+                        squama::test::shell_arg(squama::test::temp_dir("cli_engine_bad")));
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.output.find("three_link_square_contact.toml runs contact mode") != std::string::npos);
 }
 
 TEST_CASE("cli: check on a broken or missing file exits 2 with the location") {

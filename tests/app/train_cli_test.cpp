@@ -41,6 +41,17 @@ TEST_CASE(
   auto eval = nlohmann::json::parse(squama::read_file(out / "eval.json"));
   CHECK(eval["episodes"] == 2);
   CHECK(eval.contains("speed_m_s"));
+  // Trained on the planar kernel (the planar default), cross-checked on
+  // Simbody: the same policy and episodes, both recorded, and they agree.
+  CHECK(eval["engine"] == "planar_kernel");
+  REQUIRE(eval.contains("engine_check"));
+  CHECK(eval["engine_check"]["reference_engine"] == "simbody");
+  CHECK(eval["engine_check"]["mean_return"] == eval["mean_return"]);
+  CHECK(eval["engine_check"]["agree"] == true);
+  CHECK(std::abs(eval["engine_check"]["return_gap"].get<double>()) <=
+        eval["engine_check"]["allowed_gap"].get<double>());
+  CHECK(manifest["engine"] == "planar_kernel");
+  CHECK(manifest["engine_check"] == eval["engine_check"]);
 
   auto e = run_squama("eval " + nav() + " --policy " + shell_arg(out / "policy.json") +
                       " --episodes 1 --seed 4 --out " + shell_arg(out / "eval"));
