@@ -1,4 +1,4 @@
-// PPO learns point navigation on the Simbody robot (projects/three_link_nav.toml),
+// PPO learns point navigation on the simulated robot (projects/three_link_nav.toml),
 // and the controller it learns can be shared by the designs of a co-design
 // trust region: the design inputs have a fixed scaling (ObsNormalizer::fixed),
 // so a design a few degrees away is not read as an extreme input.
@@ -14,6 +14,7 @@
 // keep >= 50% of the nominal return on average and >= 25% each.
 #include <catch2/catch.hpp>
 
+#include "engine/learn/engine_check.h"
 #include "engine/learn/train_run.h"
 #include "engine/problem/navigation_problem.h"
 #include "engine/util/angles.h"
@@ -21,7 +22,7 @@
 
 using namespace squama;
 
-TEST_CASE("claim: PPO learns point navigation on the Simbody robot, and nearby designs keep most of its return") {
+TEST_CASE("claim: PPO learns point navigation on the simulated robot, the same on Simbody as on the planar kernel, and nearby designs keep most of its return") {
   const NavigationProblem nav = load_navigation_problem(test::project_path("three_link_nav.toml").string(), "",
                                                         test::shipped_scales());
   PpoConfig cfg;
@@ -60,6 +61,23 @@ TEST_CASE("claim: PPO learns point navigation on the Simbody robot, and nearby d
   CHECK(nominal["success_rate"] > 0.6);
   CHECK(nominal.mean_return > zero.mean_return + 8.0);
   CHECK(nominal["success_rate"] > random["success_rate"] + 0.4);
+
+  // Learned on the planar kernel (the planar default), the controller does as
+  // well on Simbody: the same 16 episodes return the same within the seed
+  // spread (two standard errors of the difference).
+  REQUIRE(nav.model->engine() == SimEngine::planar_kernel);
+  Project on_simbody = nav.project;
+  on_simbody.sim.engine = SimEngine::simbody;
+  const NavigationProblem reference = navigation_problem(on_simbody, test::shipped_scales());
+  std::unique_ptr<Environment> kernel_env = nav.make_env(), simbody_env = reference.make_env();
+  const Evaluation on_kernel = evaluate(*kernel_env, deterministic_policy(policy), 16, 7);
+  const Evaluation on_reference = evaluate(*simbody_env, deterministic_policy(policy), 16, 7);
+  const EngineCheck check = engine_check(on_kernel, "planar_kernel", on_reference, "simbody");
+  INFO("kernel " << on_kernel.summary.mean_return << " +- " << on_kernel.return_standard_error() << ", Simbody "
+                 << on_reference.summary.mean_return << " +- " << on_reference.return_standard_error());
+  CHECK(on_kernel.summary.mean_return == nominal.mean_return);
+  CHECK(check.agree);
+  CHECK(on_reference.summary.mean_return > 8.0);
 
   const std::vector<std::vector<double>> nearby = {{10, 0, 0},   {15, 0, 0},   {0, 0, 15},
                                                    {15, 15, 15}, {-15, 15, -15}, {-15, -15, -15}};

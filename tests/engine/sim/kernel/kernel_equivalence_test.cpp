@@ -249,23 +249,38 @@ void check_agreement(const std::string& name, const Project& p, std::uint64_t se
   const Gap kernel = gap(a, b);
   INFO(fmt::format("{}: kernel gap COM {:.2e} of the displacement, heading {:.2e} deg", name,
                    kernel.com, kernel.heading));
-  if (kernel.com < 1e-3 && kernel.heading < 0.05) return;
-  Gap spread;
-  for (int variant = 0; variant < kSpreadVariants; ++variant) {
-    const Gap g = gap(a, run_10s(one_ulp_off(p, variant), SimEngine::simbody, seed));
-    spread = {std::max(spread.com, g.com), std::max(spread.heading, g.heading)};
+  double com_bound = 1e-3, heading_bound = 0.05;
+  if (!(kernel.com < com_bound && kernel.heading < heading_bound)) {
+    Gap spread;
+    for (int variant = 0; variant < kSpreadVariants; ++variant) {
+      const Gap g = gap(a, run_10s(one_ulp_off(p, variant), SimEngine::simbody, seed));
+      spread = {std::max(spread.com, g.com), std::max(spread.heading, g.heading)};
+    }
+    UNSCOPED_INFO(fmt::format("{}: chaotic: Simbody's 1-ulp spread COM {:.2e}, heading {:.2e} deg",
+                              name, spread.com, spread.heading));
+    com_bound = std::max(com_bound, 3.0 * spread.com);
+    heading_bound = std::max(heading_bound, 3.0 * spread.heading);
   }
-  INFO(fmt::format("chaotic: Simbody's 1-ulp spread COM {:.2e}, heading {:.2e} deg", spread.com,
-                   spread.heading));
-  CHECK(kernel.com < std::max(1e-3, 3.0 * spread.com));
-  CHECK(kernel.heading < std::max(0.05, 3.0 * spread.heading));
+  CHECK(kernel.com < com_bound);
+  CHECK(kernel.heading < heading_bound);
 }
 
 TEST_CASE(
     "kernel: 10 s of every shipped planar project agree with Simbody: COM within 1e-3 of the "
-    "displacement, "
-    "heading within 0.05 deg (a chaotic run: within 3x Simbody's own 1-ulp spread)") {
+    "displacement, heading within 0.05 deg (a chaotic run: within 3x Simbody's own 1-ulp spread)") {
   for (const std::string& n : planar_projects()) check_agreement(n, test::shipped_project(n), 7);
+}
+
+TEST_CASE(
+    "kernel: at 1/8 ms (the convergence tests' reference step) the gait projects agree with "
+    "Simbody too") {
+  for (const char* name :
+       {"fig2_directional.toml", "fig2_left_right.toml", "fig2_iso_0.2.toml",
+        "three_link_square_rearward.toml", "three_link_square_wall.toml", "three_link_spin.toml"}) {
+    Project p = test::shipped_project(name);
+    p.sim.time_step = 1.25e-4;
+    check_agreement(std::string(name) + " at 1/8 ms", p, 7);
+  }
 }
 
 TEST_CASE(
