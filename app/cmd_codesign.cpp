@@ -62,7 +62,7 @@ void add_codesign_command(CLI::App& app) {
   cmd->callback([o] {
     const auto t0 = std::chrono::steady_clock::now();
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(o->scales_dir));
-    NavigationProblem nav = load_problem(o->project, o->design, o->engine, scales);
+    NavigationProblem nav = load_navigation_problem(o->project, o->design, scales, engine_option(o->engine));
     if (o->random_start)
       nav.project.design.orientation = random_design(nav.project, o->seed.value_or(nav.project.optimizer.seed));
     const Project& p = nav.project;

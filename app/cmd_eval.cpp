@@ -41,7 +41,7 @@ void add_eval_command(CLI::App& app) {
     if (opt->policy.empty() && opt->baseline.empty())
       throw UserError("eval: give --policy FILE or --baseline");
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
-    NavigationProblem p = load_problem(opt->project, opt->design, opt->engine, scales);
+    NavigationProblem p = load_navigation_problem(opt->project, opt->design, scales, engine_option(opt->engine));
     std::unique_ptr<Environment> env = p.make_env();
     ActionRule rule;
     if (!opt->policy.empty()) {

@@ -37,7 +37,7 @@ void add_maze_command(CLI::App& app) {
   add_engine_option(cmd, opt->engine);
   cmd->callback([opt] {
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
-    NavigationProblem p = load_problem(opt->project, opt->design, opt->engine, scales);
+    NavigationProblem p = load_navigation_problem(opt->project, opt->design, scales, engine_option(opt->engine));
     const MazeRoute route = maze_route(p.project);
     const ActionRule rule = navigation_policy_rule(load_policy(opt->policy), p.project, opt->policy);
     fmt::print(stderr, "maze {}: {} waypoints, {:.2f} m route, at most {:.0f} s\n", opt->project,

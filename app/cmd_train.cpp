@@ -49,7 +49,7 @@ void add_train_command(CLI::App& app) {
   add_engine_option(cmd, opt->engine);
   cmd->callback([opt] {
     ScaleLibrary scales = ScaleLibrary::load(scales_dir_or_default(opt->scales_dir));
-    NavigationProblem p = load_problem(opt->project, opt->design, opt->engine, scales);
+    NavigationProblem p = load_navigation_problem(opt->project, opt->design, scales, engine_option(opt->engine));
     PpoConfig cfg;
     cfg.seed = opt->seed;
     cfg.total_steps = opt->steps;

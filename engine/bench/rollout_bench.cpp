@@ -4,21 +4,15 @@
 
 #include "engine/learn/ppo_update.h"
 #include "engine/model/enum_names.h"
-#include "engine/parsing/project_reader.h"
 #include "engine/problem/navigation_problem.h"
 
 namespace squama {
 
-NavigationProblem bench_problem(const std::string& project_file, const ScaleLibrary& scales, SimEngine engine) {
-  Project project = read_project(project_file, scales);
-  if (engine != SimEngine::automatic) project.sim.engine = engine;
-  return navigation_problem(std::move(project), scales);
-}
 
 std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file,
                                               const std::vector<int>& workers, int steps_per_env,
                                               int repeats, const ScaleLibrary& scales, SimEngine engine) {
-  NavigationProblem p = bench_problem(project_file, scales, engine);
+  NavigationProblem p = load_navigation_problem(project_file, "", scales, engine);
   PpoConfig cfg;
   cfg.steps_per_env = steps_per_env;
   std::vector<RolloutBenchResult> out;

@@ -31,10 +31,6 @@ std::vector<RolloutBenchResult> bench_rollout(const std::string& project_file,
                                               const std::vector<int>& workers, int steps_per_env,
                                               int repeats, const ScaleLibrary& scales,
                                               SimEngine engine = SimEngine::automatic);
-
-// The bench's navigation problem: the project with `engine` (automatic: its own).
-struct NavigationProblem;
-NavigationProblem bench_problem(const std::string& project_file, const ScaleLibrary& scales, SimEngine engine);
 nlohmann::json rollout_bench_json(const std::vector<RolloutBenchResult>& results);
 
 }  // namespace squama

@@ -3,10 +3,8 @@
 #include <chrono>
 #include <limits>
 
-#include "engine/bench/rollout_bench.h"
 #include "engine/learn/ppo_update.h"
 #include "engine/model/enum_names.h"
-#include "engine/parsing/project_reader.h"
 #include "engine/problem/navigation_problem.h"
 
 namespace squama {
@@ -14,7 +12,7 @@ namespace squama {
 std::vector<TrainBenchResult> bench_train(const std::string& project_file,
                                           const std::vector<int>& workers, int iterations,
                                           const ScaleLibrary& scales, SimEngine engine) {
-  NavigationProblem p = bench_problem(project_file, scales, engine);
+  NavigationProblem p = load_navigation_problem(project_file, "", scales, engine);
   PpoConfig cfg;
   cfg.total_steps = static_cast<long long>(cfg.envs) * cfg.steps_per_env * iterations;
   std::vector<TrainBenchResult> out;

@@ -1,5 +1,7 @@
 #include "engine/problem/navigation_problem.h"
 
+#include "engine/model/engine_choice.h"
+
 #include <fmt/format.h>
 
 #include "engine/io/design_file.h"
@@ -36,12 +38,13 @@ nlohmann::json NavigationProblem::observation_layout() const {
 
 NavigationProblem load_navigation_problem(const std::string& project_file,
                                           const std::string& design_file,
-                                          const ScaleLibrary& scales) {
+                                          const ScaleLibrary& scales, SimEngine engine) {
   Project project = read_project(project_file, scales);
   if (!is_policy_task(project.task.type))
     throw_user_error(project_file, 0, "task.type",
                      "must be \"point_navigation\", \"delivery\" or \"ski\" to train or evaluate a policy");
   if (!design_file.empty()) apply_design_file(design_file, project);
+  choose_engine(project, engine);
   return navigation_problem(std::move(project), scales);
 }
 

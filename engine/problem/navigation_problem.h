@@ -35,10 +35,12 @@ struct NavigationProblem {
 
 // Reads the project (and the design file when non-empty). Throws UserError
 // naming the project file when its [task] takes no policy (point_navigation
-// or delivery). make_env() gives a PointNavigation or a Delivery.
+// or delivery). make_env() gives a PointNavigation or a Delivery. `engine`:
+// model/engine_choice.h (automatic keeps the project's).
 NavigationProblem load_navigation_problem(const std::string& project_file,
                                           const std::string& design_file,
-                                          const ScaleLibrary& scales);
+                                          const ScaleLibrary& scales,
+                                          SimEngine engine = SimEngine::automatic);
 
 // The same from a project in memory (its design as given): for callers that
 // edit a loaded project. Throws UserError as above.

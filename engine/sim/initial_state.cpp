@@ -50,10 +50,8 @@ void allocate_workspace(const SimModel& model, SimState& s) {
   s.k1i.assign(model.joint_count(), 0.0);
 }
 
-void set_initial_state(const SimModel& model, const std::vector<double>& orientation, SimState& s) {
-  const SimModelImpl& m = model.impl();
+void check_design(const SimModel& model, const std::vector<double>& orientation) {
   const Project& p = model.project();
-  const Topology& topo = model.topology();
   if (static_cast<int>(orientation.size()) != model.link_count())
     throw UserError(fmt::format("{}: a design needs one orientation per link ({}), got {}", p.source_file,
                                 model.link_count(), orientation.size()));
@@ -61,6 +59,13 @@ void set_initial_state(const SimModel& model, const std::vector<double>& orienta
     if (!std::isfinite(orientation[i]))
       throw UserError(fmt::format("{}: orientation of link '{}' is not finite ({})", p.source_file, p.links[i].name,
                                   orientation[i]));
+}
+
+void set_initial_state(const SimModel& model, const std::vector<double>& orientation, SimState& s) {
+  const SimModelImpl& m = model.impl();
+  const Project& p = model.project();
+  const Topology& topo = model.topology();
+  check_design(model, orientation);
   s.orientation = orientation;
   // A fresh state: no cache entry, discrete variable or time of the last run
   // is carried over (the orientation is set before anything is realized).

@@ -18,6 +18,10 @@ void allocate_workspace(const SimModel& model, SimState& s);
 // survives. Throws UserError for a wrong count or a non-finite orientation.
 void set_initial_state(const SimModel& model, const std::vector<double>& orientation, SimState& s);
 
+// Throws UserError for a design with the wrong count or a non-finite
+// orientation (either engine's reset checks it).
+void check_design(const SimModel& model, const std::vector<double>& orientation);
+
 // Puts [[world.object]] k's frame at `position` [m] with `heading` [rad], at
 // rest (after set_initial_state, before the first step).
 void place_object(const SimModel& model, int k, Vec2 position, double heading, SimState& s);

@@ -59,16 +59,9 @@ void Simulator::reset(const std::vector<double>& orientation) {
     orientation_ = s_->orientation;
     return;
   }
-  const Project& p = model_->project();
-  if (static_cast<int>(orientation.size()) != model_->link_count())
-    throw UserError(fmt::format("{}: a design needs one orientation per link ({}), got {}", p.source_file,
-                                model_->link_count(), orientation.size()));
-  for (size_t i = 0; i < orientation.size(); ++i)
-    if (!std::isfinite(orientation[i]))
-      throw UserError(fmt::format("{}: orientation of link '{}' is not finite ({})", p.source_file, p.links[i].name,
-                                  orientation[i]));
+  check_design(*model_, orientation);
   orientation_ = orientation;
-  kernel::reset(*model_->kernel(), p, model_->topology(), orientation, *k_);
+  kernel::reset(*model_->kernel(), model_->project(), model_->topology(), orientation, *k_);
 }
 
 void Simulator::place_object(int k, Vec2 position, double heading) {

@@ -18,7 +18,7 @@ using squama::test::shell_arg;
 namespace fs = std::filesystem;
 
 TEST_CASE(
-    "grid cli: a 120 deg grid of the spin project, its best design and heat map; scores are "
+    "grid cli: a 120 deg grid of the spin project, its best design and heat map, scores are "
     "simulate's") {
   const fs::path dir = squama::test::temp_dir("grid_cli");
   const std::string spin = shell_arg(squama::test::project_path("three_link_spin.toml"));

@@ -22,12 +22,17 @@ std::string shipped(const std::string& name) {
 }
 }  // namespace
 
-TEST_CASE("maze cli: the shipped I-robot policy follows the BFS route to the exit; the run renders") {
+// The shipped policy was trained on Simbody and runs the maze there (20/20
+// waypoints, 79.0 s, 10 wall touches). On the planar kernel the same policy
+// stalls: 15/20 waypoints in 300 s, 7 wall touches (measured 2026-12-21; the
+// wall contacts make the run chaotic, see docs/simulation.md). This test had
+// not run in CTest before that day: a ';' in its name split it.
+TEST_CASE("maze cli: the shipped I-robot policy follows the BFS route to the exit, the run renders") {
   const fs::path dir = squama::test::temp_dir("maze_cli");
   const std::string maze = shell_arg(squama::test::project_path("robot_i_maze.toml"));
   const auto r = run_squama("maze " + maze + " --policy " + shipped("robot_i_nav_policy.json") +
-                            " --design " + shipped("robot_i_nav_design.json") + " --out " +
-                            shell_arg(dir / "m"));
+                            " --design " + shipped("robot_i_nav_design.json") +
+                            " --engine simbody --out " + shell_arg(dir / "m"));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   const nlohmann::json j = nlohmann::json::parse(read_file(dir / "m" / "maze.json"));

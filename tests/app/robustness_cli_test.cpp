@@ -17,7 +17,7 @@ using squama::test::shell_arg;
 namespace fs = std::filesystem;
 
 TEST_CASE(
-    "robustness cli: zero perturbation equals squama simulate of the design; files and a "
+    "robustness cli: zero perturbation equals squama simulate of the design, files and a "
     "histogram") {
   const fs::path dir = squama::test::temp_dir("robustness_cli");
   squama::write_file_atomic(dir / "d.json", "{\"orientation_deg\": [170, 287, 272]}");

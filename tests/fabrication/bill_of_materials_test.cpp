@@ -55,7 +55,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "bill of materials: the Markdown has one row per part, link and servo; bought parts marked") {
+    "bill of materials: the Markdown has one row per part, link and servo, bought parts marked") {
   const std::string md = bom_markdown(sample());
   CHECK_THAT(md, Catch::StartsWith("# Bill of materials: demo\n"));
   CHECK_THAT(md, Catch::Contains(

@@ -28,7 +28,7 @@ TEST_CASE("convex polygon: clipping, insetting and intersecting keep the expecte
 }
 
 TEST_CASE(
-    "convex polygon: the hull drops inner and collinear points; simplifying drops micro-edges") {
+    "convex polygon: the hull drops inner and collinear points, simplifying drops micro-edges") {
   const std::vector<Vec2> h = convex_hull({{0, 0}, {2, 0}, {1, 0}, {2, 2}, {0, 2}, {1, 1}});
   CHECK(h.size() == 4);
   CHECK(polygon_area(h) == Approx(4.0));

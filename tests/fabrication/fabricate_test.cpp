@@ -111,7 +111,7 @@ TEST_CASE("fabricate: an output path that is a file is a user error naming it") 
 }
 
 TEST_CASE(
-    "fabricate: the BOM puts the printed contact patch beside the simulated one; a middle link cut clear of two "
+    "fabricate: the BOM puts the printed contact patch beside the simulated one, a middle link cut clear of two "
     "joints has the smaller gyration") {
   const ScaleLibrary scales = ScaleLibrary::load(test::source_dir() / "scales");
   const Project p = read_project(test::project_path("robot_s_nav.toml").string(), scales);

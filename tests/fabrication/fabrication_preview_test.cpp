@@ -75,7 +75,7 @@ TEST_CASE(
 
 TEST_CASE(
     "fabrication preview: one link's parts are its stack, its scales, its servos and the adapter "
-    "driving it; exploded, each level rises by the gap") {
+    "driving it, exploded, each level rises by the gap") {
   const ScaleLibrary scales = ScaleLibrary::load(test::source_dir() / "scales");
   const Project p = read_project(test::project_path("three_link_spin.toml").string(), scales);
   const std::vector<NamedMesh> all = generate_assembly(p, scales);

@@ -59,7 +59,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "link plan: the parent seats the servo on the anchor; the child keeps clear of the seat "
+    "link plan: the parent seats the servo on the anchor, the child keeps clear of the seat "
     "wherever its wedge can swing") {
   const ChassisParams c;
   const RobotPlan rp = plan_robot(chain(-120, 120), c);

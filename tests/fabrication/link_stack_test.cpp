@@ -102,7 +102,7 @@ TEST_CASE("link stack: every link of the shipped robots carries an alignment rin
 }
 
 TEST_CASE(
-    "link stack: the servo cap holds each case down, clear of it and of the horn, under the horn adapter; lifted "
+    "link stack: the servo cap holds each case down, clear of it and of the horn, under the horn adapter, lifted "
     "past its clearance the case hits the roof") {
   const ScaleLibrary scales = library();
   const ChassisParams c;

@@ -10,7 +10,7 @@ using namespace squama;
 using namespace squama::fab;
 
 TEST_CASE(
-    "mesh interference: overlap, containment and touching interfere; a gap of a micrometre does "
+    "mesh interference: overlap, containment and touching interfere, a gap of a micrometre does "
     "not") {
   const TriMesh a = box_mesh({0, 0, 0}, {1, 1, 1});
   CHECK(solids_interfere(a, box_mesh({0.5, 0.5, 0.5}, {2, 2, 2})));  // overlapping

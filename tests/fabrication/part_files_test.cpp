@@ -24,7 +24,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "part files: each part is written once in millimetres, flat on the bed, with its BOM row; two "
+    "part files: each part is written once in millimetres, flat on the bed, with its BOM row, two "
     "of one name is an error at its line") {
   const ScaleLibrary scales = ScaleLibrary::load(test::source_dir() / "scales");
   const Project p = read_project(test::project_path("ski.toml").string(), scales);

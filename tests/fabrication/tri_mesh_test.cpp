@@ -52,7 +52,7 @@ TEST_CASE("tri mesh: a quarter turn about +z then an offset maps the box where e
 }
 
 TEST_CASE(
-    "tri mesh: scaling by f scales the volume by f cubed; to_file_millimetres stores float "
+    "tri mesh: scaling by f scales the volume by f cubed, to_file_millimetres stores float "
     "millimetres") {
   const TriMesh box = box_mesh({0, 0, 0}, {0.1, 0.05, 0.004});
   CHECK(signed_volume(scaled(box, 3.0)) == Approx(27.0 * signed_volume(box)));

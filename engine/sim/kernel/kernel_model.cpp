@@ -24,8 +24,8 @@ KernelModel compile_kernel_model(const SimModel& sim) {
   m.joint_count = sim.joint_count();
   m.h = p.sim.time_step;
   m.eps = sim.friction_law().eps;
-  m.temperature = sim.friction_law().temperature;
-  m.inv_temperature = m.temperature > 0.0 ? 1.0 / m.temperature : 0.0;
+  const double t = sim.friction_law().temperature;
+  m.inv_temperature = t > 0.0 ? 1.0 / t : 0.0;
   m.max_speed = p.sim.max_speed;
   m.body.resize(m.body_count);
   m.joint_u.assign(m.joint_count, -1);

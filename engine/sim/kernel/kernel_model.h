@@ -61,8 +61,7 @@ struct KernelModel {
   int link_count = 0, object_count = 0, body_count = 0, joint_count = 0, nu = 0;
   double h = 1e-3;               // s, the step
   double eps = 0.01;             // m/s, friction speed regularization
-  double temperature = 0.0;      // softmax temperature (0: exact support)
-  double inv_temperature = 0.0;  // 1 / temperature (0 when exact)
+  double inv_temperature = 0.0;  // 1 / the softmax temperature (0: the exact support)
   double max_speed = 50.0;       // m/s, divergence guard
   std::vector<Body> body;        // links (project order), then objects
   std::vector<int> order;        // bodies, every parent before its children

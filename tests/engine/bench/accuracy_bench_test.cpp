@@ -16,7 +16,7 @@
 using namespace squama;
 
 TEST_CASE(
-    "accuracy bench: implicit Euler at 1 ms holds 2% COM on every case; the square wave needs 0.5 "
+    "accuracy bench: implicit Euler at 1 ms holds 2% COM on every case, the square wave needs 0.5 "
     "ms for 2 deg") {
   const ScaleLibrary& scales = test::shipped_scales();
   const std::vector<AccuracyCase> cases = accuracy_cases(scales);

@@ -37,7 +37,7 @@ TEST_CASE("collision world: a 1 m wall becomes 5 pieces of 0.2 m that tile it") 
   CHECK(w.body_pairs.empty());  // one link
 }
 
-TEST_CASE("collision world: a link reaches a wall only within its margin; the normal points into the wall") {
+TEST_CASE("collision world: a link reaches a wall only within its margin, the normal points into the wall") {
   Project p = one_link();
   Obstacle seg;
   seg.shape = ObstacleShape::segment;

@@ -36,7 +36,7 @@ std::vector<std::string> siblings(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE(
-    "deploy bundle: open loop is schedule, manifest and runner; a policy replaces the schedule") {
+    "deploy bundle: open loop is schedule, manifest and runner, a policy replaces the schedule") {
   const DeployBundle open = make_deploy_bundle(snake(), {});
   CHECK(names(open) == std::vector<std::string>{"schedule.csv", "manifest.json", "run.py"});
   CHECK(nlohmann::json::parse(open.file("manifest.json"))["mode"] == "open_loop");

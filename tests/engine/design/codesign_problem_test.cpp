@@ -29,7 +29,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "codesign problem: joints by link name with limits in degrees; the task and the objective "
+    "codesign problem: joints by link name with limits in degrees, the task and the objective "
     "stated") {
   const Project p = test::shipped_project("three_link_nav.toml");
   const nlohmann::json j = codesign_problem_json(p, test::shipped_scales());

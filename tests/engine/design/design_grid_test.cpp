@@ -22,7 +22,7 @@ Project spin(double seconds = 1.0) {
 }  // namespace
 
 TEST_CASE(
-    "design grid: every combination of the free links, the last varying fastest; frozen links "
+    "design grid: every combination of the free links, the last varying fastest, frozen links "
     "kept") {
   Project p = spin();
   std::vector<std::vector<double>> d = grid_designs(p, deg_to_rad(90));

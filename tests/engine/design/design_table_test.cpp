@@ -15,7 +15,7 @@ TEST_CASE("design table: one degree column per link, in link order") {
         "," + p.links[0].name + "_deg," + p.links[1].name + "_deg," + p.links[2].name + "_deg");
 }
 
-TEST_CASE("design table: cells carry 10 significant digits; a non-finite value is an empty cell") {
+TEST_CASE("design table: cells carry 10 significant digits, a non-finite value is an empty cell") {
   CHECK(csv_number(0.1234567890123) == "0.123456789");
   CHECK(csv_number(-2.5) == "-2.5");
   CHECK(csv_number(std::numeric_limits<double>::quiet_NaN()) == "");

@@ -9,7 +9,7 @@
 using namespace squama;
 
 TEST_CASE(
-    "project validation: an unedited project is valid; an edit is checked by the reader's rules") {
+    "project validation: an unedited project is valid, an edit is checked by the reader's rules") {
   Project p = test::shipped_project("three_link_nav.toml");
   CHECK(edit::validation_error(p, test::shipped_scales()) == "");
   p.links[1].mass = -1.0;

@@ -49,7 +49,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "evaluate: zero actions earn nothing; seeded random actions repeat and do worse than a "
+    "evaluate: zero actions earn nothing, seeded random actions repeat and do worse than a "
     "controller") {
   PointMassNavigation env;
   CHECK(evaluate(env, zero_actions(), 3, 1).summary.mean_return == Approx(0.0).margin(1e-12));

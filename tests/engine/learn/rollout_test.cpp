@@ -80,7 +80,7 @@ RolloutBuffer roll(Fixture& f, bool time_limit, int envs, int steps, int workers
 
 }  // namespace
 
-TEST_CASE("rollout: a time-limit end adds gamma V(final observation) to the scaled reward; a true end adds nothing") {
+TEST_CASE("rollout: a time-limit end adds gamma V(final observation) to the scaled reward, a true end adds nothing") {
   Fixture f;
   const double scaled = f.rewards.scale(1.0);
   CHECK(scaled == Approx(2.0).epsilon(1e-6));
@@ -100,7 +100,7 @@ TEST_CASE("rollout: a time-limit end adds gamma V(final observation) to the scal
   }
 }
 
-TEST_CASE("rollout: finished episodes keep their unscaled returns; an unfinished one bootstraps from the last value") {
+TEST_CASE("rollout: finished episodes keep their unscaled returns, an unfinished one bootstraps from the last value") {
   Fixture f;
   const RolloutBuffer buf = roll(f, true, 3, 12, 1);
   REQUIRE(buf.episodes.size() == 6);  // two finished episodes per environment, env-major

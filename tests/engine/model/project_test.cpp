@@ -6,7 +6,7 @@
 
 using namespace squama;
 
-TEST_CASE("project: body length is the longest chain from the head; total length sums every link") {
+TEST_CASE("project: body length is the longest chain from the head, total length sums every link") {
   const Project i = test::shipped_project("robot_i_nav.toml");
   CHECK(i.body_length() == Approx(i.total_length()));  // a straight chain
   Project y = test::shipped_project("robot_y_nav.toml");
@@ -27,7 +27,7 @@ TEST_CASE("project: names index links and joints, mass sums the links") {
   CHECK(p.total_mass() == Approx(mass));
 }
 
-TEST_CASE("project: a single link is its own body length; no links, zero") {
+TEST_CASE("project: a single link is its own body length, no links, zero") {
   Project p;
   CHECK(p.body_length() == 0.0);
   p.links.push_back({"solo", 0.25, 0.05, 0.04, 0.1, "rearward", true, 0});

@@ -65,7 +65,7 @@ TEST_CASE("sweep reader: the shipped sweeps read, projects resolved against the 
 }
 
 TEST_CASE(
-    "sweep reader: options become arguments in file order; flags, numbers and strings quoted") {
+    "sweep reader: options become arguments in file order, flags, numbers and strings quoted") {
   const Sweep s = sweep(kHead +
                         "[options]\nevaluations = 8\nbatch = 4\ndesign = \"it's.json\"\nverbose = "
                         "true\nquiet = false\n");

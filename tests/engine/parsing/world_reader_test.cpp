@@ -62,7 +62,7 @@ std::string error_of(const std::string& extra) {
 
 }  // namespace
 
-TEST_CASE("world: links touch unless jointed; ignore_pairs and collide_pairs change the pairs") {
+TEST_CASE("world: links touch unless jointed, ignore_pairs and collide_pairs change the pairs") {
   CHECK(build_collision_world(read("")).body_pairs == std::vector<std::array<int, 2>>{{0, 2}});
   CHECK(
       build_collision_world(read("[world]\nignore_pairs = [[\"c\", \"a\"]]\n")).body_pairs.empty());

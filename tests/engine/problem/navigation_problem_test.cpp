@@ -46,7 +46,7 @@ TEST_CASE("navigation problem: a design file is applied before the model is buil
   CHECK(obs[0] == Approx(1.0));
 }
 
-TEST_CASE("navigation problem: actions scale to the joint limits; the layout is the task's") {
+TEST_CASE("navigation problem: actions scale to the joint limits, the layout is the task's") {
   const NavigationProblem p = nav();
   const ActionScaling a = p.action_scaling();
   REQUIRE(a.scale.size() == p.project.joints.size());

@@ -56,7 +56,7 @@ TEST_CASE("band chart: each series a mean line over a shaded band of two triangl
 }
 
 TEST_CASE(
-    "band chart: the axes cover every band; non-finite points are skipped; nothing to plot is an "
+    "band chart: the axes cover every band, non-finite points are skipped, nothing to plot is an "
     "error") {
   const double nan = std::nan("");
   const Scene s = band_chart_scene({{"a", {0, 1, 2}, {1, nan, 1}, {0, 0, 5}}}, "x", "t");

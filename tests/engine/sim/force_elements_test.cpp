@@ -78,7 +78,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "force elements: a link at rest feels no friction; slow sliding is regularized, not Coulomb") {
+    "force elements: a link at rest feels no friction, slow sliding is regularized, not Coulomb") {
   CHECK(norm(friction_on_sliding_link("iso_1.0", 0.0, 0.0, 0.0)) == 0.0);
   const double slow = norm(friction_on_sliding_link("iso_1.0", 0.0, 0.0, 0.001));  // 0.1 eps
   CHECK(slow > 0.0);

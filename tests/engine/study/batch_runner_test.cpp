@@ -58,7 +58,7 @@ struct Setup {
 }  // namespace
 
 TEST_CASE(
-    "batch runner: every run once, two at a time; a failed run is reported and does not stop the "
+    "batch runner: every run once, two at a time, a failed run is reported and does not stop the "
     "rest") {
   Setup s;
   std::vector<std::string> lines;
@@ -101,7 +101,7 @@ TEST_CASE(
   CHECK(again[0].before == RunState::finished);
 }
 
-TEST_CASE("batch runner: a partial run resumes with --resume; a pending one starts clean") {
+TEST_CASE("batch runner: a partial run resumes with --resume, a pending one starts clean") {
   Setup s;
   write_file_atomic(fs::path(s.runs[0].dir) / "checkpoint.json", "{}");
   write_file_atomic(fs::path(s.runs[1].dir) / "stale.txt", "from a run that never checkpointed");

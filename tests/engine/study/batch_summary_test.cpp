@@ -57,7 +57,7 @@ struct Fixture {
 }  // namespace
 
 TEST_CASE(
-    "batch summary: one row per run with its final metric; unfinished runs marked and left out") {
+    "batch summary: one row per run with its final metric, unfinished runs marked and left out") {
   Fixture f;
   const std::vector<RunResult> r = collect_results(f.s, f.runs);
   REQUIRE(r.size() == 6);

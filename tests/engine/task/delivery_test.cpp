@@ -55,7 +55,7 @@ TEST_CASE("delivery: the object starts at a seeded place ahead of the head, clea
   }
 }
 
-TEST_CASE("delivery: the reward is the documented progress sum; an object in the zone ends the "
+TEST_CASE("delivery: the reward is the documented progress sum, an object in the zone ends the "
           "episode with the bonus") {
   NavigationProblem p = push("cube");
   auto env = p.make_env();

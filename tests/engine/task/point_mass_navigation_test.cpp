@@ -40,7 +40,7 @@ Episode run(PointMassNavigation& env, std::uint64_t seed, bool push) {
 
 }  // namespace
 
-TEST_CASE("point mass navigation: a goal 1 m away, at rest; doing nothing earns nothing for 10 s") {
+TEST_CASE("point mass navigation: a goal 1 m away, at rest, doing nothing earns nothing for 10 s") {
   PointMassNavigation env;
   Rng rng(3);
   env.reset(rng);
@@ -57,7 +57,7 @@ TEST_CASE("point mass navigation: a goal 1 m away, at rest; doing nothing earns 
 }
 
 TEST_CASE(
-    "point mass navigation: pushing at the goal reaches several; reward is progress plus 1 per "
+    "point mass navigation: pushing at the goal reaches several, reward is progress plus 1 per "
     "arrival") {
   PointMassNavigation env;
   const Episode e = run(env, 5, true);
@@ -70,7 +70,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "point mass navigation: the same seed gives the same episode; a larger gain gets there "
+    "point mass navigation: the same seed gives the same episode, a larger gain gets there "
     "faster") {
   PointMassNavigation a, b;
   CHECK(run(a, 11, true).reward == run(b, 11, true).reward);

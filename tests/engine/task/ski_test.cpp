@@ -49,7 +49,7 @@ Episode run(const Project& p, double board_deg, std::vector<double> action) {
 
 }  // namespace
 
-TEST_CASE("ski: the body rides on its legs clear of the snow; the boards carry its weight at the static sinkage") {
+TEST_CASE("ski: the body rides on its legs clear of the snow, the boards carry its weight at the static sinkage") {
   Project p = ski_project();
   p.terrain = Terrain{};  // flat, so heights are exact
   SimModel model(p, scales());
@@ -73,7 +73,7 @@ TEST_CASE("ski: the body rides on its legs clear of the snow; the boards carry i
   CHECK(board_load == Approx(0.38 * p.sim.gravity).epsilon(0.01));
 }
 
-TEST_CASE("ski: boards whose easy axis points downhill run past the target; turned across, they hold") {
+TEST_CASE("ski: boards whose easy axis points downhill run past the target, turned across, they hold") {
   const Project p = ski_project();
   const Episode straight = run(p, 0.0, {0.0, 0.0});
   CHECK(straight.summary["success_rate"] == 0.0);
@@ -123,7 +123,7 @@ TEST_CASE("ski: tipping over on a steep traverse is a fall that ends the episode
   CHECK(run(ski_project(), 90.0, {0.0, 0.0}).summary["fall_rate"] == 0.0);
 }
 
-TEST_CASE("ski: the observation is the documented layout; upright at the start, the terrain normal is the head's z") {
+TEST_CASE("ski: the observation is the documented layout, upright at the start, the terrain normal is the head's z") {
   Project p = ski_project();
   p.terrain.relief = Relief::none;  // the plain 20 deg slope: one normal everywhere
   NavigationProblem problem = navigation_problem(p, scales());

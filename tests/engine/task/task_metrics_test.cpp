@@ -22,7 +22,7 @@ TaskSummary sample() {
 
 }  // namespace
 
-TEST_CASE("task metrics: a metric is found by name; a missing one throws naming it") {
+TEST_CASE("task metrics: a metric is found by name, a missing one throws naming it") {
   const TaskSummary s = sample();
   CHECK(s["speed_m_s"] == 0.104);
   CHECK(*s.find("net_speed_m_s") == 0.087);
@@ -31,7 +31,7 @@ TEST_CASE("task metrics: a metric is found by name; a missing one throws naming 
 }
 
 TEST_CASE(
-    "task metrics: the flat JSON and the ordered record keep every value; the record reads back "
+    "task metrics: the flat JSON and the ordered record keep every value, the record reads back "
     "equal") {
   const TaskSummary s = sample();
   const nlohmann::json flat = task_summary_json(s);

@@ -48,7 +48,7 @@ TEST_CASE("subprocess: a child past its timeout is killed with its whole process
 }
 
 TEST_CASE(
-    "subprocess: a child ended by a signal reports it; a child ignoring stdin does not break us") {
+    "subprocess: a child ended by a signal reports it, a child ignoring stdin does not break us") {
   const SubprocessResult killed = run_subprocess("kill -SEGV $$", "", 10.0);
   CHECK(killed.signal == SIGSEGV);
   CHECK(killed.exit_code == -1);
